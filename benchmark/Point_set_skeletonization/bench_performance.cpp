@@ -518,6 +518,7 @@ struct Options
   bool parallel = true, mcf = true;
   std::string command;
   double cores_before = 0, cores_after = 0;  // available_cores() at the start and at the end
+  bool complete = false;                      // all runs done (the report is rewritten after each run)
 };
 
 void usage(const char* self)
@@ -580,8 +581,9 @@ void write_markdown(std::ostream& out, const Options& options, const Results& re
       << "- CPU: " << cpu_model() << ", `nproc` = " << ::sysconf(_SC_NPROCESSORS_ONLN) << "\n"
       << "- load average when the report was written: " << load_average() << "\n"
       << "- cores really available (" << ::sysconf(_SC_NPROCESSORS_ONLN) << " threads spinning, process CPU time / wall time): "
-      << fixed(options.cores_before, 2) << " at the start, " << fixed(options.cores_after, 2) << " at the end"
-      << (options.cores_before < 0.8 * double(::sysconf(_SC_NPROCESSORS_ONLN)) || options.cores_after < 0.8 * double(::sysconf(_SC_NPROCESSORS_ONLN))
+      << fixed(options.cores_before, 2) << " at the start, "
+      << (options.complete ? fixed(options.cores_after, 2) : std::string("-")) << " at the end"
+      << (options.cores_before < 0.8 * double(::sysconf(_SC_NPROCESSORS_ONLN)) || (options.complete && options.cores_after < 0.8 * double(::sysconf(_SC_NPROCESSORS_ONLN)))
             ? ". **The machine was shared: other jobs took cores, so parallel speedups (and, less so, all times) are understated.** The CPU/wall column of the parallel runs shows how many cores each run got."
             : "")
       << "\n"
@@ -599,6 +601,7 @@ void write_markdown(std::ostream& out, const Options& options, const Results& re
       << "- runs per configuration: " << options.repeat << " (fastest kept), sampling seed " << options.seed << "\n\n";
 
   out << "## Command\n\n```\n" << options.command << "\n```\n\n";
+  if(!options.complete) out << "**Partial report: the run is still going on, or was interrupted.**\n\n";
 
   // summary
   out << "## Summary\n\n"
@@ -959,6 +962,29 @@ void write_plot(const std::string& file, const Options& options, const Results& 
   if(!out) std::cerr << "cannot write " << file << "\n";
 }
 
+// writes the plot and the Markdown report (when asked for) and returns the report
+std::string write_reports(const Options& options, const Results& results,
+                          const std::map<std::string, std::size_t>& mesh_vertices)
+{
+  std::string plot_link;
+  if(!options.plot.empty())
+  {
+    write_plot(options.plot, options, results, mesh_vertices);
+    plot_link = options.plot;
+    if(!options.markdown.empty() && absolute_path(dir_name(options.plot)) == absolute_path(dir_name(options.markdown)))
+      plot_link = base_name(options.plot);
+  }
+  std::ostringstream report;
+  write_markdown(report, options, results, plot_link);
+  if(!options.markdown.empty())
+  {
+    std::ofstream out(options.markdown);
+    out << report.str();
+    if(!out) std::cerr << "cannot write " << options.markdown << "\n";
+  }
+  return report.str();
+}
+
 std::string mesh_path_of(const Options& options, const std::string& model)
 {
   if(model.find('/') != std::string::npos || (model.size() > 4 && model.compare(model.size() - 4, 4, ".off") == 0))
@@ -1079,6 +1105,7 @@ int main(int argc, char** argv)
           r.model = names[m]; r.points = n; r.method = method; r.error = "skipped (a smaller size timed out)";
           results.runs.push_back(r);
           print_run(r);
+          write_reports(options, results, mesh_vertices);
           continue;
         }
         Run best;
@@ -1092,6 +1119,7 @@ int main(int argc, char** argv)
         if(!best.ok && best.error.compare(0, 7, "timeout") == 0) stopped.insert(method);
         results.runs.push_back(best);
         print_run(best);
+        write_reports(options, results, mesh_vertices);
       }
       const Run* s = results.find(names[m], n, "seq");
       const Run* p = results.find(names[m], n, "par");
@@ -1115,28 +1143,15 @@ int main(int argc, char** argv)
       best.model = names[m]; best.points = 0; best.method = "mcf";
       results.runs.push_back(best);
       print_run(best);
+      write_reports(options, results, mesh_vertices);
     }
   }
 
   options.cores_after = available_cores();
-  std::string plot_link;
-  if(!options.plot.empty())
-  {
-    write_plot(options.plot, options, results, mesh_vertices);
-    std::cout << "plot written to " << options.plot << "\n";
-    plot_link = options.plot;
-    if(!options.markdown.empty() && absolute_path(dir_name(options.plot)) == absolute_path(dir_name(options.markdown)))
-      plot_link = base_name(options.plot);
-  }
-  std::ostringstream report;
-  write_markdown(report, options, results, plot_link);
-  std::cout << "\n" << report.str();
-  if(!options.markdown.empty())
-  {
-    std::ofstream out(options.markdown);
-    out << report.str();
-    if(!out) { std::cerr << "cannot write " << options.markdown << "\n"; return EXIT_FAILURE; }
-    std::cout << "report written to " << options.markdown << "\n";
-  }
+  options.complete = true;
+  const std::string report = write_reports(options, results, mesh_vertices);
+  std::cout << "\n" << report;
+  if(!options.plot.empty()) std::cout << "plot written to " << options.plot << "\n";
+  if(!options.markdown.empty()) std::cout << "report written to " << options.markdown << "\n";
   return all_identical ? EXIT_SUCCESS : EXIT_FAILURE;
 }
