@@ -2,7 +2,7 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
-set(PSS_TESTS test_front_stages test_clustering test_skeleton_graph test_io test_pipeline test_quality)
+set(PSS_TESTS test_front_stages test_clustering test_skeleton_graph test_io test_pipeline test_quality test_robustness)
 
 foreach(name ${PSS_TESTS})
   add_executable(${name} ${name}.cpp)
@@ -18,5 +18,6 @@ if(TARGET skeletonize_point_set)
            COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:skeletonize_point_set>
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/program_errors
                    -DSAMPLE=${PROJECT_SOURCE_DIR}/examples/Point_set_skeletonization/data/tripod.xyz
+                   -DNONFINITE_BINARY=${CMAKE_CURRENT_SOURCE_DIR}/data/nonfinite_binary.ply
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/program_errors.cmake)
 endif()
