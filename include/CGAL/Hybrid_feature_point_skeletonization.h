@@ -316,6 +316,8 @@ public:
     settings.tube_radius = m_options.tube_radius_factor() * m_stats.average_spacing;
     settings.max_visits = m_options.max_relevant_point_visits();
     settings.rule = m_options.relevant_point_rule();
+    settings.long_pair_factor = m_options.long_pair_factor();
+    settings.reference_neighbors = m_options.number_of_neighbors();
     std::vector<Vec3> feature_normals(m_features.indices.size());
     for(std::size_t i = 0; i < feature_normals.size(); ++i)
       feature_normals[i] = m_optimized_normals[m_features.indices[i]];
@@ -645,17 +647,23 @@ private:
   }
 
   // Section 6.4 guard: a segment is inside the shape when all its samples (one per spacing)
-  // lie behind the oriented surface, seen from their nearest input point.
+  // lie behind the oriented surface, seen from their nearest input point. The samples are
+  // visited coarse to fine (0, m, m/2, 3m/4, ...) so that an outside stretch shows up
+  // after few queries.
   bool segment_is_inside(const Vec3& a, const Vec3& b) const
   {
     const double length = (b - a).norm();
     const std::size_t samples = (std::max)(std::size_t(2), std::size_t(std::ceil(length / m_stats.average_spacing)) + 1);
-    std::size_t inside = 0;
-    for(std::size_t j = 0; j < samples; ++j)
-    {
-      if(point_is_inside(a + (double(j) / double(samples - 1)) * (b - a))) ++inside;
-    }
-    return inside == samples;
+    const std::size_t last = samples - 1;
+    std::size_t top = 1;
+    while(top < last) top *= 2;
+    auto inside_at = [&](std::size_t j)
+    { return point_is_inside(a + (double(j) / double(last)) * (b - a)); };
+    if(!inside_at(0) || !inside_at(last)) return false;
+    for(std::size_t stride = top; stride >= 2; stride /= 2)
+      for(std::size_t j = stride / 2; j < last; j += stride)  // the odd multiples of stride / 2
+        if(!inside_at(j)) return false;
+    return true;
   }
 
   // ALGORITHM.md section 10: a multi-source Dijkstra on the k-NN graph, from the feature and
@@ -806,15 +814,24 @@ private:
       representative[i] = (r > 0 && keys[order[r - 1]] == keys[i]) ? representative[order[r - 1]] : i;
     }
     m_internal_to_input.clear();
-    std::vector<std::size_t> internal_of(n, Point_set_skeletonization::internal::no_index);
     for(std::size_t i = 0; i < n; ++i)
+      if(representative[i] == i) m_internal_to_input.push_back(i);
+    // Internal order: along a Morton curve, ties by coordinates. Neighbours then sit close in
+    // memory (every stage walks neighbour lists), and the order does not depend on the
+    // order of the input.
     {
-      if(representative[i] == i)
+      std::vector<std::uint64_t> code(n, 0);
+      const double extent = (hi - lo).maxCoeff();
+      for(std::size_t i : m_internal_to_input)
+        code[i] = Point_set_skeletonization::internal::morton_code(input[i], lo, extent);
+      std::sort(m_internal_to_input.begin(), m_internal_to_input.end(), [&](std::size_t a, std::size_t b)
       {
-        internal_of[i] = m_internal_to_input.size();
-        m_internal_to_input.push_back(i);
-      }
+        if(code[a] != code[b]) return code[a] < code[b];
+        return std::lexicographical_compare(input[a].data(), input[a].data() + 3, input[b].data(), input[b].data() + 3);
+      });
     }
+    std::vector<std::size_t> internal_of(n, Point_set_skeletonization::internal::no_index);
+    for(std::size_t j = 0; j < m_internal_to_input.size(); ++j) internal_of[m_internal_to_input[j]] = j;
     for(std::size_t i = 0; i < n; ++i) m_input_to_internal[i] = internal_of[representative[i]];
     m_stats.merged_duplicates = n - m_internal_to_input.size();
     if(m_internal_to_input.size() < m_options.min_points())

@@ -284,10 +284,13 @@ TEST_CASE("Coupled normal optimisation agrees with a dense solve", "[normals]")
   std::iota(all.begin(), all.end(), std::size_t(0));
   const auto result = PSSI::optimize_normals<CGAL::Sequential_tag>(setup.positions, noisy, setup.oriented, all, lists, 8, lambda,
                                                                    PSS::Normal_optimization::Coupled);
+  // A's eigenvalues are >= 1, so |x - x*| <= |residual| <= 1e-6 |N| per column (|N| = sqrt(n)
+  // at most), and renormalising a vector of length >= 0.1 at most multiplies that by 20.
   double worst = 0;
   for(Eigen::Index i = 0; i < n; ++i)
     worst = (std::max)(worst, (result.normals[std::size_t(i)] - V(X.row(i).transpose()).normalized()).norm());
-  CHECK(worst < 1e-8);
+  CHECK(worst < 20 * 1e-6 * std::sqrt(double(n)));
+  CHECK(result.residual <= 1e-6);
 }
 
 TEST_CASE("Relevant facets follow the signs of the normal", "[relevant]")
@@ -346,7 +349,8 @@ TEST_CASE("The relevant point search equals a brute-force argmin", "[relevant]")
         if(d < best_d) { best_d = d; best = p; }
       }
       PSSI::Feature_pair pair;
-      finder.find(f, nf, pair);
+      if(rule == PSS::Relevant_point_rule::Ray_tube) finder.find_on_ray(f, nf, pair);
+      else finder.find_nearest(f, nf, std::numeric_limits<double>::max(), pair);
       CHECK(pair.relevant == best);
     }
   }

@@ -22,9 +22,6 @@
 #include <CGAL/Point_set_skeletonization/internal/parallel_for.h>
 #include <CGAL/Point_set_skeletonization/internal/pipeline_data.h>
 
-#include <Eigen/Sparse>
-#include <Eigen/IterativeLinearSolvers>
-
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -115,7 +112,10 @@ Laplacian_weights compute_laplacian_weights(const std::vector<Vec3>& positions,
     for(std::size_t s = 0; s < count; ++s)
     {
       const std::size_t q = lw.neighbor[i * lw.k + s];
-      const double w = (a[q] / a_sum) * h / (positions[q] - positions[i]).norm();
+      // h / |p_q - p_i| is capped at 4: random sampling puts some neighbours at a tiny
+      // fraction of the spacing, and their weights (up to 80 on man.off at 80k points) made
+      // the system ill-conditioned (392 CG iterations instead of 27) for no geometric reason.
+      const double w = (a[q] / a_sum) * (std::min)(4., h / (positions[q] - positions[i]).norm());
       lw.weight[i * lw.k + s] = w;
       d += w;
     }
@@ -131,6 +131,163 @@ inline bool renormalize(const Vec3& x, const Vec3& original, Vec3& out)
   if(!(len >= 0.1) || x.dot(original) <= 0) { out = original; return false; }
   out = x / len;
   return true;
+}
+
+// A sparse matrix in compressed rows; row r holds entries [start[r], start[r+1]).
+struct Sparse_rows
+{
+  std::vector<std::size_t> start, column;
+  std::vector<double> value;
+};
+
+// L = diag(d) - W of the Laplacian weights; rows of points without neighbours stay empty.
+inline Sparse_rows laplacian_rows(const Laplacian_weights& lw, std::size_t n)
+{
+  Sparse_rows L;
+  L.start.assign(n + 1, 0);
+  L.column.reserve(n * (lw.k + 1));
+  L.value.reserve(n * (lw.k + 1));
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    if(lw.degree[i] != 0)
+    {
+      L.column.push_back(i);
+      L.value.push_back(lw.degree[i]);
+      for(std::size_t s = 0; s < lw.k; ++s)
+      {
+        const std::size_t q = lw.neighbor[i * lw.k + s];
+        if(q == no_index) break;
+        L.column.push_back(q);
+        L.value.push_back(-lw.weight[i * lw.k + s]);
+      }
+    }
+    L.start[i + 1] = L.column.size();
+  }
+  return L;
+}
+
+// The transpose by a counting sort: entries of a row come in increasing source row, so that
+// the products below add in a fixed order whatever the number of threads.
+inline Sparse_rows transpose(const Sparse_rows& L, std::size_t n)
+{
+  Sparse_rows T;
+  T.start.assign(n + 1, 0);
+  for(std::size_t c : L.column) ++T.start[c + 1];
+  for(std::size_t i = 0; i < n; ++i) T.start[i + 1] += T.start[i];
+  T.column.resize(L.column.size());
+  T.value.resize(L.value.size());
+  std::vector<std::size_t> fill(T.start.begin(), T.start.end() - 1);
+  for(std::size_t r = 0; r < n; ++r)
+    for(std::size_t e = L.start[r]; e < L.start[r + 1]; ++e)
+    {
+      const std::size_t slot = fill[L.column[e]]++;
+      T.column[slot] = r;
+      T.value[slot] = L.value[e];
+    }
+  return T;
+}
+
+template <class ConcurrencyTag>
+void multiply(const Sparse_rows& M, const std::vector<Vec3>& x, std::vector<Vec3>& y)
+{
+  parallel_for<ConcurrencyTag>(y.size(), [&](std::size_t r)
+  {
+    Vec3 sum = Vec3::Zero();
+    for(std::size_t e = M.start[r]; e < M.start[r + 1]; ++e) sum += M.value[e] * x[M.column[e]];
+    y[r] = sum;
+  });
+}
+
+// Per-column dot products of two n x 3 blocks, summed over fixed blocks of rows in a fixed
+// order, so that the result is the same with one thread or many.
+template <class ConcurrencyTag>
+Vec3 column_dots(const std::vector<Vec3>& a, const std::vector<Vec3>& b)
+{
+  const std::size_t block = 4096, blocks = (a.size() + block - 1) / block;
+  std::vector<Vec3> partial(blocks, Vec3::Zero());
+  parallel_for<ConcurrencyTag>(blocks, [&](std::size_t k)
+  {
+    Vec3 sum = Vec3::Zero();
+    for(std::size_t i = k * block, end = (std::min)(a.size(), i + block); i < end; ++i)
+      sum += a[i].cwiseProduct(b[i]);
+    partial[k] = sum;
+  });
+  Vec3 total = Vec3::Zero();
+  for(const Vec3& p : partial) total += p;
+  return total;
+}
+
+struct Conjugate_gradient_result
+{
+  std::size_t iterations = 0;
+  double residual = 0;  // largest relative residual of the three columns
+};
+
+// Jacobi-preconditioned conjugate gradient on (I + lambda L^T L) X = N, one independent
+// recurrence per column, started from X = N (the solution is a smoothing of N). The
+// tolerance 1e-6 on the relative residual leaves normal errors far below 1e-3 radians.
+template <class ConcurrencyTag>
+Conjugate_gradient_result solve_normal_system(const Sparse_rows& L, const Sparse_rows& Lt, double lambda,
+                                              const std::vector<Vec3>& b, std::vector<Vec3>& x,
+                                              double tolerance = 1e-6, std::size_t max_iterations = 1000)
+{
+  const std::size_t n = b.size();
+  std::vector<double> inverse_diagonal(n);
+  parallel_for<ConcurrencyTag>(n, [&](std::size_t i)
+  {
+    double d = 0;  // (L^T L)_ii = sum over the rows r of L_ri^2
+    for(std::size_t e = Lt.start[i]; e < Lt.start[i + 1]; ++e) d += Lt.value[e] * Lt.value[e];
+    inverse_diagonal[i] = 1. / (1. + lambda * d);
+  });
+  std::vector<Vec3> u(n), Ap(n);
+  auto apply = [&](const std::vector<Vec3>& v, std::vector<Vec3>& out)
+  {
+    multiply<ConcurrencyTag>(L, v, u);
+    multiply<ConcurrencyTag>(Lt, u, out);
+    parallel_for<ConcurrencyTag>(n, [&](std::size_t i) { out[i] = v[i] + lambda * out[i]; });
+  };
+
+  x = b;
+  std::vector<Vec3> r(n), z(n), p(n);
+  apply(x, Ap);
+  parallel_for<ConcurrencyTag>(n, [&](std::size_t i)
+  {
+    r[i] = b[i] - Ap[i];
+    z[i] = inverse_diagonal[i] * r[i];
+  });
+  p = z;
+  const Vec3 b_norm2 = column_dots<ConcurrencyTag>(b, b);
+  Vec3 rz = column_dots<ConcurrencyTag>(r, z);
+  Conjugate_gradient_result result;
+  auto relative_residual = [&](const Vec3& r_norm2)
+  {
+    double worst = 0;
+    for(int c = 0; c < 3; ++c)
+      if(b_norm2[c] > 0) worst = (std::max)(worst, std::sqrt(r_norm2[c] / b_norm2[c]));
+    return worst;
+  };
+  result.residual = relative_residual(column_dots<ConcurrencyTag>(r, r));
+  while(result.residual > tolerance && result.iterations < max_iterations)
+  {
+    apply(p, Ap);
+    const Vec3 pAp = column_dots<ConcurrencyTag>(p, Ap);
+    Vec3 alpha;
+    for(int c = 0; c < 3; ++c) alpha[c] = pAp[c] > 0 ? rz[c] / pAp[c] : 0.;
+    parallel_for<ConcurrencyTag>(n, [&](std::size_t i)
+    {
+      x[i] += alpha.cwiseProduct(p[i]);
+      r[i] -= alpha.cwiseProduct(Ap[i]);
+      z[i] = inverse_diagonal[i] * r[i];
+    });
+    const Vec3 rz_next = column_dots<ConcurrencyTag>(r, z);
+    Vec3 beta;
+    for(int c = 0; c < 3; ++c) beta[c] = rz[c] > 0 ? rz_next[c] / rz[c] : 0.;
+    rz = rz_next;
+    parallel_for<ConcurrencyTag>(n, [&](std::size_t i) { p[i] = z[i] + beta.cwiseProduct(p[i]); });
+    ++result.iterations;
+    result.residual = relative_residual(column_dots<ConcurrencyTag>(r, r));
+  }
+  return result;
 }
 
 // `features` lists the points the Local mode optimises; Coupled optimises every point.
@@ -172,43 +329,20 @@ Normal_optimization_result optimize_normals(const std::vector<Vec3>& positions,
     return result;
   }
 
-  // Coupled: L = diag(d) - W, A = I + lambda L^T L (SPD, eigenvalues >= 1).
-  typedef Eigen::SparseMatrix<double> Matrix;
-  std::vector<Eigen::Triplet<double> > triplets;
-  triplets.reserve(n * (lw.k + 1));
-  for(std::size_t i = 0; i < n; ++i)
-  {
-    if(lw.degree[i] == 0) continue;
-    triplets.emplace_back(int(i), int(i), lw.degree[i]);
-    for(std::size_t s = 0; s < lw.k; ++s)
-    {
-      const std::size_t q = lw.neighbor[i * lw.k + s];
-      if(q == no_index) break;
-      triplets.emplace_back(int(i), int(q), -lw.weight[i * lw.k + s]);
-    }
-  }
-  const Eigen::Index size = Eigen::Index(n);
-  Matrix L(size, size);
-  L.setFromTriplets(triplets.begin(), triplets.end());
-  Matrix identity(size, size);
-  identity.setIdentity();
-  const Matrix A = Matrix(lambda * Matrix(L.transpose() * L)) + identity;
-
-  Eigen::MatrixXd rhs(size, 3);
-  for(std::size_t i = 0; i < n; ++i) rhs.row(int(i)) = normals[i].transpose();
-
-  Eigen::ConjugateGradient<Matrix, Eigen::Lower | Eigen::Upper> cg;
-  cg.setTolerance(1e-10);
-  cg.setMaxIterations(500);
-  cg.compute(A);
-  const Eigen::MatrixXd x = cg.solve(rhs);
-  result.iterations = std::size_t(cg.iterations());
-  result.residual = cg.error();
+  // Coupled: L = diag(d) - W, A = I + lambda L^T L (SPD, eigenvalues >= 1), solved
+  // matrix-free: A x = x + lambda L^T (L x), with L and L^T in compressed rows. Forming
+  // L^T L would cost (k+1)^2 entries per row (2.5 GB at a million points) for no gain.
+  const Sparse_rows L = laplacian_rows(lw, n);
+  const Sparse_rows Lt = transpose(L, n);
+  std::vector<Vec3> x;
+  const Conjugate_gradient_result cg = solve_normal_system<ConcurrencyTag>(L, Lt, lambda, normals, x);
+  result.iterations = cg.iterations;
+  result.residual = cg.residual;
 
   for(std::size_t i = 0; i < n; ++i)
   {
     if(!oriented[i]) continue;
-    if(!renormalize(x.row(int(i)).transpose(), normals[i], result.normals[i])) ++result.kept;
+    if(!renormalize(x[i], normals[i], result.normals[i])) ++result.kept;
   }
   return result;
 }

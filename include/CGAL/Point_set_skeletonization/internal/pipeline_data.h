@@ -15,7 +15,9 @@
 #include <Eigen/Core>
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -26,6 +28,29 @@ namespace internal {
 typedef Eigen::Vector3d Vec3;
 
 constexpr std::size_t no_index = (std::numeric_limits<std::size_t>::max)();
+
+/// The Morton (Z-order) code of p in the cube [lo, lo + extent]^3, 21 bits per axis.
+inline std::uint64_t morton_code(const Vec3& p, const Vec3& lo, double extent)
+{
+  auto spread = [](std::uint64_t v)  // inserts two zero bits between the bits of v
+  {
+    v &= 0x1fffff;
+    v = (v | v << 32) & 0x1f00000000ffffULL;
+    v = (v | v << 16) & 0x1f0000ff0000ffULL;
+    v = (v | v << 8) & 0x100f00f00f00f00fULL;
+    v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
+    v = (v | v << 2) & 0x1249249249249249ULL;
+    return v;
+  };
+  std::uint64_t code = 0;
+  for(int a = 0; a < 3; ++a)
+  {
+    const double t = extent > 0 ? (p[a] - lo[a]) / extent : 0.;
+    const std::uint64_t q = std::uint64_t((std::min)(1., (std::max)(0., t)) * double(0x1fffff));
+    code |= spread(q) << a;
+  }
+  return code;
+}
 
 /// An orthonormal frame and the box of the points in it (Section 4.1): frame coordinates
 /// are u(p) = axes^T (p - origin), and the box is [lo, hi] in those coordinates.

@@ -20,8 +20,8 @@
 //    lies within rho of the inward ray f - t N'_f, t > 0 (ray tube). On a convex section the
 //    paper's nearest point sits at the edge of the admissible cone, 120 degrees away on a
 //    circle; the tube picks the antipode. Without a tube point the paper point is used.
-// The tube is searched by marching along the ray with range queries, which costs
-// O(r/h log n) per feature; the paper rule by an incremental nearest-first scan.
+// The tube is searched by marching along the ray, sphere tracing through empty space and
+// range queries near the surface; the paper rule by an incremental nearest-first scan.
 
 #include <CGAL/Point_set_skeletonization/Parameters.h>
 #include <CGAL/Point_set_skeletonization/internal/Neighbor_search.h>
@@ -29,8 +29,12 @@
 #include <CGAL/Point_set_skeletonization/internal/pipeline_data.h>
 #include <CGAL/Point_set_skeletonization/internal/conversions.h>
 
+#include <CGAL/Simple_cartesian.h>
+
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <vector>
 
 namespace CGAL {
@@ -51,6 +55,8 @@ struct Relevant_point_settings
   double tube_radius = 0;              // rho (absolute)
   double spacing = 0;                  // h (absolute), the step of the ray march
   std::size_t max_visits = 50000;      // limit of the incremental scan
+  double long_pair_factor = 1;         // gamma of the shifting stage: bounds the paper's scan
+  std::size_t reference_neighbors = 8; // k of the shifting stage's long-pair check
   Point_set_skeletonization::Relevant_point_rule rule = Point_set_skeletonization::Relevant_point_rule::Ray_tube;
 };
 
@@ -77,6 +83,74 @@ inline bool behind_relevant_facets(const Vec3& u_candidate, const Vec3& u_featur
   return true;
 }
 
+// The points grouped by the direction of their normal (a cube map of 3 x 3 cells per face),
+// one Kd-tree per group. The paper's nearest admissible point has a normal opposite to the
+// feature's (condition (1)), so a nearest-first scan only needs the groups whose normals can
+// be within acos(-theta) of -N_f: the feature's own sheet, which holds every point closer
+// than the other side, is never visited. A scan of all points costs O((r/h)^2) visits per
+// feature on a fat part; this costs a few.
+template <class GT>
+class Normal_direction_index
+{
+public:
+  typedef typename Neighbor_search<GT>::Tree Tree;
+  typedef typename Neighbor_search<GT>::Incremental_search Incremental_search;
+
+  static constexpr int cells = 6;
+
+  static std::size_t group_of(const Vec3& n)
+  {
+    int a = 0;
+    for(int c = 1; c < 3; ++c) if(std::abs(n[c]) > std::abs(n[a])) a = c;
+    const double u = n[(a + 1) % 3] / std::abs(n[a]), v = n[(a + 2) % 3] / std::abs(n[a]);
+    auto cell = [](double t) { return (std::min)(cells - 1, (std::max)(0, int(std::floor((t + 1) * 0.5 * cells)))); };
+    return std::size_t(((2 * a + (n[a] > 0 ? 1 : 0)) * cells + cell(u)) * cells + cell(v));
+  }
+
+  Normal_direction_index(const Neighbor_search<GT>& search, const std::vector<Vec3>& normals,
+                         const std::vector<char>& oriented)
+  {
+    const std::size_t groups = 6 * cells * cells;
+    std::vector<std::vector<std::size_t> > members(groups);
+    for(std::size_t i = 0; i < normals.size(); ++i)
+      if(oriented[i] && normals[i].squaredNorm() > 0) members[group_of(normals[i])].push_back(i);
+    for(std::size_t g = 0; g < groups; ++g)
+    {
+      if(members[g].empty()) continue;
+      Group group;
+      Vec3 mean = Vec3::Zero();
+      for(std::size_t i : members[g]) mean += normals[i];
+      group.center = mean.norm() > 0 ? Vec3(mean.normalized()) : normals[members[g][0]];
+      for(std::size_t i : members[g])
+        group.radius = (std::max)(group.radius, std::acos((std::max)(-1., (std::min)(1., normals[i].dot(group.center)))));
+      group.tree.reset(new Tree(members[g].begin(), members[g].end(), typename Tree::Splitter(), search.tree().traits()));
+      group.tree->build();
+      m_groups.push_back(std::move(group));
+    }
+  }
+
+  // the groups that may hold a normal n with n . nf < theta
+  template <class Visitor>
+  void for_each_candidate_group(const Vec3& nf, double theta, const Visitor& visit) const
+  {
+    const double limit = std::acos((std::max)(-1., (std::min)(1., -theta)));
+    for(const Group& g : m_groups)
+    {
+      const double angle = std::acos((std::max)(-1., (std::min)(1., -nf.dot(g.center))));
+      if(angle - g.radius < limit + 1e-9) visit(*g.tree);
+    }
+  }
+
+private:
+  struct Group
+  {
+    Vec3 center = Vec3::Zero();
+    double radius = 0;
+    std::unique_ptr<Tree> tree;
+  };
+  std::vector<Group> m_groups;
+};
+
 template <class GT>
 class Relevant_point_finder
 {
@@ -85,30 +159,34 @@ public:
                         const std::vector<Vec3>& candidate_normals, const std::vector<char>& oriented,
                         const Frame_box& frame, const Relevant_point_settings& settings, const GT& traits)
     : m_search(search), m_positions(positions), m_normals(candidate_normals), m_oriented(oriented),
-      m_frame(frame), m_settings(settings), m_traits(traits)
+      m_frame(frame), m_settings(settings), m_traits(traits), m_by_normal(search, candidate_normals, oriented)
   {}
 
-  // finds the relevant point of feature `f` with (optimised) normal `nf`.
-  Pair_status find(std::size_t f, const Vec3& nf, Feature_pair& pair) const
+  // finds the relevant point of feature `f` with (optimised) normal `nf` in the ray tube
+  // (Ray_tube rule); returns No_relevant_point when the paper's scan is still to be done.
+  Pair_status find_on_ray(std::size_t f, const Vec3& nf, Feature_pair& pair) const
   {
     pair = Feature_pair();
     pair.feature = f;
     const Eigen::Vector3i facets = relevant_facets(m_frame.direction(nf), m_settings.dead_zone);
     if(facets.isZero()) return Pair_status::No_facet;
-    const Vec3 uf = m_frame.coordinates(m_positions[f]);
+    if(m_settings.rule != Point_set_skeletonization::Relevant_point_rule::Ray_tube) return Pair_status::No_relevant_point;
+    const std::size_t r = march_ray(f, nf, m_frame.coordinates(m_positions[f]), facets);
+    if(r == no_index) return Pair_status::No_relevant_point;
+    pair.relevant = r;
+    pair.length = (m_positions[r] - m_positions[f]).norm();
+    pair.on_ray = true;
+    return Pair_status::On_ray;
+  }
 
-    if(m_settings.rule == Point_set_skeletonization::Relevant_point_rule::Ray_tube)
-    {
-      const std::size_t r = march_ray(f, nf, uf, facets);
-      if(r != no_index)
-      {
-        pair.relevant = r;
-        pair.length = (m_positions[r] - m_positions[f]).norm();
-        pair.on_ray = true;
-        return Pair_status::On_ray;
-      }
-    }
-    const std::size_t r = nearest_admissible(f, nf, uf, facets);
+  // the paper's nearest admissible point of feature `f`, not farther than `max_length`
+  Pair_status find_nearest(std::size_t f, const Vec3& nf, double max_length, Feature_pair& pair) const
+  {
+    pair = Feature_pair();
+    pair.feature = f;
+    const Eigen::Vector3i facets = relevant_facets(m_frame.direction(nf), m_settings.dead_zone);
+    if(facets.isZero()) return Pair_status::No_facet;
+    const std::size_t r = nearest_admissible(f, nf, m_frame.coordinates(m_positions[f]), facets, max_length);
     if(r == no_index) return Pair_status::No_relevant_point;
     pair.relevant = r;
     pair.length = (m_positions[r] - m_positions[f]).norm();
@@ -129,9 +207,14 @@ public:
     return t > 0 && (d + t * nf).norm() <= m_settings.tube_radius;
   }
 
-  // The nearest admissible point in the tube: balls of radius sqrt(rho^2 + (h/2)^2) at steps
-  // of h cover the tube, and the march stops once the samples pass the best distance, so the
-  // result is the exact argmin. It stops where the ray leaves the box.
+  // The nearest admissible point in the tube. Each sample t of the ray clears a window of
+  // the tube around it: with d the distance to the nearest input point, no tube point
+  // projects within c = sqrt(d^2 - rho^2) of t; where d is small, a range query of radius
+  // sqrt(rho^2 + (h/2)^2) reads the points of the window |t' - t| <= h/2. The next sample
+  // sits where the cleared window ends plus h/2, so the windows cover the tube and the
+  // result is the exact argmin; through the empty inside of the shape the steps grow with d
+  // (sphere tracing), so that a ray costs O(log) queries instead of O(r/h). The march
+  // stops past the best distance or where the ray leaves the box.
   std::size_t march_ray(std::size_t f, const Vec3& nf, const Vec3& uf, const Eigen::Vector3i& facets) const
   {
     const double h = m_settings.spacing;
@@ -143,32 +226,49 @@ public:
     std::size_t best = no_index;
     double best_distance = (std::numeric_limits<double>::max)();
     std::vector<std::size_t> hits;
-    for(double t = 0.5 * h; t <= t_max && t <= best_distance + h; t += h)
+    for(double t = 0.5 * h; t <= t_max && t <= best_distance + h;)
     {
       const Vec3 sample = pf - t * nf;
-      m_search.within_radius(to_point(m_traits, sample), ball, hits);
-      for(std::size_t p : hits)
+      const typename GT::Point_3 q = to_point(m_traits, sample);
+      const double d = (m_positions[m_search.nearest(q)] - sample).norm();
+      double cleared = 0.5 * h;
+      if(d > ball)
+        cleared = std::sqrt(d * d - rho * rho);
+      else
       {
-        if(!in_tube(f, p, nf) || !admissible(f, p, nf, uf, facets)) continue;
-        const double dist = (m_positions[p] - pf).norm();
-        if(dist < best_distance || (dist == best_distance && p < best)) { best = p; best_distance = dist; }
+        m_search.within_radius(q, ball, hits);
+        for(std::size_t p : hits)
+        {
+          if(!in_tube(f, p, nf) || !admissible(f, p, nf, uf, facets)) continue;
+          const double dist = (m_positions[p] - pf).norm();
+          if(dist < best_distance || (dist == best_distance && p < best)) { best = p; best_distance = dist; }
+        }
       }
+      t += cleared + 0.5 * h;
     }
     return best;
   }
 
-  // The paper's argmin: the first admissible point of a nearest-first scan.
-  std::size_t nearest_admissible(std::size_t f, const Vec3& nf, const Vec3& uf, const Eigen::Vector3i& facets) const
+  // The paper's argmin: the nearest admissible point, by nearest-first scans of the groups
+  // of points whose normals can be opposite; each scan stops at its first admissible point
+  // or past the best distance so far.
+  std::size_t nearest_admissible(std::size_t f, const Vec3& nf, const Vec3& uf, const Eigen::Vector3i& facets,
+                                 double max_length) const
   {
-    const double diag2 = m_frame.diagonal() * m_frame.diagonal();
-    std::size_t visits = 0;
-    auto search = m_search.incremental(m_search.point(f));
-    for(auto it = search.begin(); it != search.end(); ++it)
+    const double bound = (std::min)(max_length, m_frame.diagonal());
+    double best_d2 = bound * bound;
+    std::size_t best = no_index, visits = 0;
+    m_by_normal.for_each_candidate_group(nf, m_settings.theta, [&](const typename Normal_direction_index<GT>::Tree& tree)
     {
-      if(CGAL::to_double(it->second) > diag2 || ++visits > m_settings.max_visits) break;
-      if(admissible(f, it->first, nf, uf, facets)) return it->first;
-    }
-    return no_index;
+      typename Normal_direction_index<GT>::Incremental_search search(tree, m_search.point(f), 0, true, m_search.distance());
+      for(auto it = search.begin(); it != search.end(); ++it)
+      {
+        const double d2 = CGAL::to_double(it->second);
+        if(d2 > best_d2 || (d2 == best_d2 && it->first > best) || ++visits > m_settings.max_visits) break;
+        if(admissible(f, it->first, nf, uf, facets)) { best = it->first; best_d2 = d2; break; }
+      }
+    });
+    return best;
   }
 
 private:
@@ -192,6 +292,7 @@ private:
   const Frame_box& m_frame;
   Relevant_point_settings m_settings;
   GT m_traits;
+  Normal_direction_index<GT> m_by_normal;
 };
 
 struct Relevant_point_result
@@ -217,7 +318,42 @@ Relevant_point_result compute_relevant_points(const Neighbor_search<GT>& search,
   result.status.assign(features.size(), Pair_status::No_relevant_point);
   parallel_for<ConcurrencyTag>(features.size(), [&](std::size_t i)
   {
-    result.status[i] = finder.find(features[i], feature_normals[i], result.pairs[i]);
+    result.status[i] = finder.find_on_ray(features[i], feature_normals[i], result.pairs[i]);
+  });
+
+  // The paper's scan, for the features without a tube point. With the Ray_tube rule, a pair
+  // longer than long_pair_factor x the mean length of the k nearest tube pairs is all but
+  // always rejected by the long-pair check of the shifting stage, so the scan stops there:
+  // on fat parts the paper's point lies beyond thousands of nearer points. Elephant at 320k
+  // points: 6 700 visits per scan -> a few hundred, relevant points 5.0 s -> 1.9 s, the same
+  // 6 498 centroids and skeleton.
+  std::vector<std::size_t> on_ray;
+  for(std::size_t i = 0; i < features.size(); ++i)
+    if(result.status[i] == Pair_status::On_ray) on_ray.push_back(i);
+  typedef CGAL::Simple_cartesian<double> Local_kernel;
+  std::vector<Local_kernel::Point_3> on_ray_points;
+  on_ray_points.reserve(on_ray.size());
+  for(std::size_t i : on_ray)
+  {
+    const Vec3& p = positions[features[i]];
+    on_ray_points.emplace_back(p[0], p[1], p[2]);
+  }
+  const bool bounded = settings.rule == Point_set_skeletonization::Relevant_point_rule::Ray_tube && !on_ray.empty();
+  const Neighbor_search<Local_kernel> on_ray_search(on_ray_points);
+  parallel_for<ConcurrencyTag>(features.size(), [&](std::size_t i)
+  {
+    if(result.status[i] != Pair_status::No_relevant_point) return;
+    double max_length = (std::numeric_limits<double>::max)();
+    if(bounded)
+    {
+      const Vec3& p = positions[features[i]];
+      std::vector<std::size_t> nb;
+      on_ray_search.k_nearest(Local_kernel::Point_3(p[0], p[1], p[2]), settings.reference_neighbors, nb);
+      double mean = 0;
+      for(std::size_t q : nb) mean += result.pairs[on_ray[q]].length;
+      max_length = 1.0 * settings.long_pair_factor * mean / double(nb.size());
+    }
+    result.status[i] = finder.find_nearest(features[i], feature_normals[i], max_length, result.pairs[i]);
   });
   return result;
 }
