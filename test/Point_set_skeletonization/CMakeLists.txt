@@ -11,6 +11,12 @@ foreach(name ${PSS_TESTS})
   target_compile_definitions(${name} PRIVATE PSS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
   catch_discover_tests(${name} TEST_PREFIX "${name}: ")
 endforeach()
+# every test executable and the program, without the examples (scripts/run_sanitizer_tests.sh)
+add_custom_target(pss_tests)
+add_dependencies(pss_tests ${PSS_TESTS})
+if(TARGET skeletonize_point_set)
+  add_dependencies(pss_tests skeletonize_point_set)
+endif()
 
 # The program: bad inputs give a message and a non-zero exit, never a crash or an output file.
 if(TARGET skeletonize_point_set)
