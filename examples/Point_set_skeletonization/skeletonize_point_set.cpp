@@ -154,6 +154,10 @@ std::vector<Setting> settings()
          [](PSS::Parameters& p, double v) { p.ball_ratio(v); });
   number("max-chord-angle", "largest angle (degrees) between a chord and the normal at its relevant point (180: off)", d.max_chord_angle(),
          [](PSS::Parameters& p, double v) { p.max_chord_angle(v); });
+  number("object-link-factor", "links between points of one object are shorter than this x their spacing",
+       d.object_link_factor(), [](PSS::Parameters& p, double v) { p.object_link_factor(v); });
+  count("max-orientation-points", "points oriented by CGAL's MST; beyond, a spread subset and propagation",
+        d.max_orientation_points(), [](PSS::Parameters& p, std::size_t v) { p.max_orientation_points(v); });
   count("max-relevant-point-visits", "points visited at most by one nearest-first search", d.max_relevant_point_visits(),
         [](PSS::Parameters& p, std::size_t v) { p.max_relevant_point_visits(v); });
   choice("tensor-reading", "decomposition of the affinity tensor, Sec. 5.1",
@@ -262,7 +266,7 @@ void print_statistics(const PSS::Statistics& st)
             << "graph: pruned branches " << st.pruned_branches << ", merged junctions " << st.merged_junctions
             << ", loops added " << st.loops_added << ", smoothed vertices " << st.smoothed_vertices << "\n"
             << "skeleton: " << st.skeleton_vertices << " vertices, " << st.skeleton_edges << " edges, "
-            << st.skeleton_components << " component(s)" << std::endl;
+            << st.skeleton_components << " component(s), " << st.objects << " object(s)" << std::endl;
 }
 
 } // namespace

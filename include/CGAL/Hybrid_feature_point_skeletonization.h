@@ -33,6 +33,7 @@
 #include <CGAL/Point_set_skeletonization/internal/tensor_spectral_clustering.h>
 #include <CGAL/Point_set_skeletonization/internal/region_growing_clustering.h>
 #include <CGAL/Point_set_skeletonization/internal/Skeleton_graph.h>
+#include <CGAL/Point_set_skeletonization/internal/Disjoint_sets.h>
 #include <CGAL/Point_set_skeletonization/internal/skeleton_graph_construction.h>
 #include <CGAL/Point_set_skeletonization/internal/skeleton_pruning.h>
 #include <CGAL/Point_set_skeletonization/internal/junction_merging.h>
@@ -60,6 +61,8 @@
 #include <sstream>
 #include <string>
 #include <type_traits>
+#include <set>
+#include <map>
 #include <vector>
 
 namespace CGAL {
@@ -237,8 +240,9 @@ public:
         Point_set_skeletonization::internal::normal_inconsistency(estimation.normals, m_neighbors) > 0.05;
       if(m_stats.input_normals_reoriented)
       {
-        Point_set_skeletonization::internal::orient_normals(
-          m_points, m_positions, m_options.number_of_geometry_neighbors(), m_traits, estimation);
+        Point_set_skeletonization::internal::orient_normals<ConcurrencyTag>(
+          m_points, m_positions, m_neighbors, m_options.number_of_geometry_neighbors(),
+          m_options.max_orientation_points(), m_traits, estimation);
         m_stats.normals_flipped = estimation.flipped_globally;
       }
       else
@@ -251,7 +255,8 @@ public:
         ? std::function<bool(double)>([this](double f) { return m_callback(0.03 + 0.15 * f); })
         : std::function<bool(double)>();
       if(!Point_set_skeletonization::internal::estimate_oriented_normals<ConcurrencyTag>(
-           m_points, m_positions, m_options.number_of_geometry_neighbors(), m_traits, forward, estimation))
+           m_points, m_positions, m_neighbors, m_options.number_of_geometry_neighbors(),
+           m_options.max_orientation_points(), m_traits, forward, estimation))
         throw Point_set_skeletonization::Cancelled();
       m_stats.normals_flipped = estimation.flipped_globally;
     }
@@ -459,9 +464,19 @@ public:
       throw Point_set_skeletonization::Invalid_input(Point_set_skeletonization::Invalid_input::No_skeleton,
                                                      "no skeletal point lies inside the shape");
     m_graph = Point_set_skeletonization::internal::make_skeleton_graph(inside);
-    // edges through the air (between touching limbs) join the tree only as a last resort
+    // Edges through the air (between touching limbs) join the tree only as a last resort,
+    // and never between two objects.
+    const std::vector<std::size_t> point_object = label_objects();
+    std::vector<std::size_t> vertex_object(inside.size());
+    std::set<std::size_t> objects;
+    for(std::size_t v = 0; v < inside.size(); ++v)
+    {
+      vertex_object[v] = object_near(inside[v].position, point_object);
+      objects.insert(vertex_object[v]);
+    }
+    m_stats.objects = objects.size();
     Point_set_skeletonization::internal::connect_skeletal_points(
-      m_graph, [this](const Vec3& a, const Vec3& b) { return segment_is_inside(a, b); });
+      m_graph, [this](const Vec3& a, const Vec3& b) { return segment_is_inside(a, b); }, vertex_object);
     end_stage(Stage_graph, 0.88);
   }
 
@@ -498,7 +513,7 @@ public:
     for(std::size_t v : live)
     {
       typename Skeleton::vertex_descriptor d = boost::add_vertex(skeleton);
-      skeleton[d].point = Point_set_skeletonization::internal::to_point(m_traits, m_graph.vertices[v].position);
+      skeleton[d].point = Point_set_skeletonization::internal::to_point(m_traits, Vec3(m_graph.vertices[v].position + m_origin));
       skeleton[d].radius = m_graph.vertices[v].radius;
       skeleton[d].group = m_graph.vertices[v].group;
     }
@@ -601,7 +616,7 @@ public:
 
   /// the position of centroid `c`
   Point_3 centroid(std::size_t c) const
-  { return Point_set_skeletonization::internal::to_point(m_traits, m_shift.centroids[c].position); }
+  { return Point_set_skeletonization::internal::to_point(m_traits, Vec3(m_shift.centroids[c].position + m_origin)); }
 
   /// the local radius of centroid `c`: half the length of its pair
   FT centroid_radius(std::size_t c) const { return m_shift.centroids[c].step; }
@@ -618,7 +633,7 @@ public:
 
   /// the position of skeletal point `s`
   Point_3 skeletal_point(std::size_t s) const
-  { return Point_set_skeletonization::internal::to_point(m_traits, m_skeletal_points[s].position); }
+  { return Point_set_skeletonization::internal::to_point(m_traits, Vec3(m_skeletal_points[s].position + m_origin)); }
 
   /// the radius of skeletal point `s`: the median radius of its centroids
   FT skeletal_point_radius(std::size_t s) const { return m_skeletal_points[s].radius; }
@@ -637,6 +652,39 @@ private:
   void checkpoint(double fraction)
   {
     if(m_callback && !m_callback(fraction)) throw Point_set_skeletonization::Cancelled();
+  }
+
+  // Objects (ALGORITHM.md, several objects): the connected components of the input points,
+  // two points being linked when one is among the k nearest of the other and they are
+  // closer than object_link_factor x the smaller of their spacings. A hole in a surface
+  // (missing data) leaves the surface connected around it; two shapes further apart than a
+  // few spacings are two objects, and the skeleton never links them through the air.
+  std::vector<std::size_t> label_objects() const
+  {
+    const std::size_t n = m_positions.size();
+    Point_set_skeletonization::internal::Disjoint_sets sets(n);
+    const double factor = m_options.object_link_factor();
+    for(std::size_t i = 0; i < n; ++i)
+      for(const std::size_t* it = m_neighbors.begin(i); it != m_neighbors.end(i); ++it)
+        if((m_positions[*it] - m_positions[i]).norm() <= factor * (std::min)(m_spacing[i], m_spacing[*it]))
+          sets.unite(i, *it);
+    std::vector<std::size_t> object(n);
+    for(std::size_t i = 0; i < n; ++i) object[i] = sets.find(i);
+    return object;
+  }
+
+  // the object of a point of the skeleton: the most frequent among its k nearest input
+  // points (ties: the smaller label), so that a stray point inside a tube does not decide
+  std::size_t object_near(const Vec3& p, const std::vector<std::size_t>& object) const
+  {
+    std::vector<std::size_t> nb;
+    m_search->k_nearest(Point_set_skeletonization::internal::to_point(m_traits, p), m_options.number_of_neighbors(), nb);
+    std::map<std::size_t, std::size_t> count;
+    for(std::size_t q : nb) ++count[object[q]];
+    std::size_t best = object[nb.front()], best_count = 0;
+    for(const auto& c : count)
+      if(c.second > best_count) { best = c.first; best_count = c.second; }
+    return best;
   }
 
   // a point is inside when it lies behind the oriented surface seen from its nearest point
@@ -842,11 +890,16 @@ private:
       throw Invalid_input(Invalid_input::Too_few_points, s.str());
     }
 
+    // Internal coordinates are relative to the lowest corner of the box, so that a cloud far
+    // from the origin (coordinates around 1e12, ulp 1e-4) keeps the precision of one near it:
+    // p - lo is exact for coordinates within a factor 2 of the corner (Sterbenz), and the
+    // result does not depend on where the cloud is.
+    m_origin = lo;
     m_positions.resize(m_internal_to_input.size());
     m_points.resize(m_internal_to_input.size());
     for(std::size_t j = 0; j < m_internal_to_input.size(); ++j)
     {
-      m_positions[j] = input[m_internal_to_input[j]];
+      m_positions[j] = input[m_internal_to_input[j]] - m_origin;
       m_points[j] = Point_set_skeletonization::internal::to_point(m_traits, m_positions[j]);
     }
 
@@ -868,7 +921,8 @@ private:
     m_neighbors.k = (std::max)({m_options.number_of_neighbors(), m_options.number_of_geometry_neighbors() - 1, std::size_t(6)});
     m_neighbors.k = (std::min)(m_neighbors.k, m_points.size() - 1);
     m_neighbors.indices.assign(m_points.size() * m_neighbors.k, 0);
-    std::vector<double> spacing(m_points.size(), 0.);
+    std::vector<double>& spacing = m_spacing;
+    spacing.assign(m_points.size(), 0.);
     Point_set_skeletonization::internal::parallel_for<ConcurrencyTag>(m_points.size(), [&](std::size_t i)
     {
       std::vector<std::size_t> nb;
@@ -901,6 +955,8 @@ private:
   std::vector<std::size_t> m_internal_to_input;   // the first input point of each distinct point
   std::unique_ptr<Search> m_search;
   Point_set_skeletonization::internal::Neighbor_lists m_neighbors;
+  std::vector<double> m_spacing;         // mean distance of each point to its 6 nearest
+  Vec3 m_origin = Vec3::Zero();          // lowest corner of the input box: internal coordinates are relative to it
   Point_set_skeletonization::internal::Frame_box m_frame;
 
   std::vector<Vec3> m_normals;

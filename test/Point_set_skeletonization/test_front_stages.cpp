@@ -182,12 +182,17 @@ TEST_CASE("Ellipsoid: the curvature extremes include the tips", "[features]")
   CHECK(tip[1]);
 }
 
-TEST_CASE("Torus: outward normals", "[normals]")
+TEST_CASE("Torus: outward normals, with the tree on every point or on a subset", "[normals]")
 {
   const Sample s = torus(20000, 3, 1);
   Points points = to_points(s.points);
+  // 2000: CGAL's tree orients a tenth of the points, propagation the rest
+  const std::size_t limit = GENERATE(std::size_t(250000), std::size_t(2000));
+  CAPTURE(limit);
   Skeletonization sk(points);
+  sk.set_options(PSS::Parameters().max_orientation_points(limit));
   sk.estimate_normals();
+  CHECK(sk.statistics().unoriented_normals == 0);
   std::size_t outward = 0;
   for(std::size_t i = 0; i < points.size(); ++i)
     if(to_v(sk.normal(i)).dot(s.normals[i]) > std::cos(10 * pi / 180)) ++outward;

@@ -102,12 +102,12 @@ std::map<std::size_t, std::vector<std::size_t> > group_table(const Skeletonizati
 }
 
 // properties every skeleton must have
-void check_skeleton_invariants(const Skeleton& skeleton, std::size_t number_of_points)
+void check_skeleton_invariants(const Skeleton& skeleton, std::size_t number_of_points, std::size_t components = 1)
 {
   const test_support::Topology t = test_support::topology(skeleton);
   CHECK_FALSE(t.self_loops);
   CHECK_FALSE(t.parallel_edges);
-  CHECK(t.components == 1);
+  CHECK(t.components == components);
   std::vector<int> seen(number_of_points, 0);
   for(auto v : CGAL::make_range(boost::vertices(skeleton)))
   {
@@ -232,6 +232,79 @@ TEST_CASE("Stick human: five endpoints, no cycle", "[skeleton]")
   const Run run(to_points(capsule_union(stick_human(), 30000).points));
   CHECK(run.topology.endpoints == 5);
   CHECK(run.topology.cycles == 0);
+  check_skeleton_invariants(run.skeleton, run.points.size());
+}
+
+// the number of edges of `skeleton` with one end on each side of the plane x = x0
+std::size_t edges_across(const Skeleton& skeleton, double x0)
+{
+  std::size_t across = 0;
+  for(auto e : CGAL::make_range(boost::edges(skeleton)))
+    if((skeleton[boost::source(e, skeleton)].point.x() < x0) != (skeleton[boost::target(e, skeleton)].point.x() < x0)) ++across;
+  return across;
+}
+
+TEST_CASE("Several objects: two tubes side by side give two chains and no bridge", "[skeleton][objects]")
+{
+  // capped cylinders of radius 1 whose axes are 3 apart: a gap of one radius between them
+  Sample a = capped_cylinder(8000, 1, 8, 2);
+  const Sample b = capped_cylinder(8000, 1, 8, 3);
+  for(const V& p : b.points) a.points.push_back(p + V(3, 0, 0));
+  const Run run(to_points(a.points));
+  CHECK(run.topology.components == 2);
+  CHECK(run.topology.endpoints == 4);
+  CHECK(run.topology.junctions == 0);
+  CHECK(run.skeletonization->statistics().objects == 2);
+  CHECK(edges_across(run.skeleton, 1.5) == 0);
+  CHECK(run.axis_distance({{V(0, 0, 0), V(0, 0, 8), 1}, {V(3, 0, 0), V(3, 0, 8), 1}}, 1).second <= 0.2);
+  check_skeleton_invariants(run.skeleton, run.points.size(), 2);
+}
+
+TEST_CASE("Several objects: a hand beside a torus, each with its own skeleton", "[skeleton][objects][real]")
+{
+  Points points = test_support::sample_mesh(test_support::read_mesh("hand.off"), 15000);
+  const double diag = test_support::bbox_diagonal(points);
+  double x_max = -1e300, y_mid = 0, z_mid = 0;
+  for(const auto& p : points) { x_max = (std::max)(x_max, p.x()); y_mid += p.y(); z_mid += p.z(); }
+  y_mid /= double(points.size());
+  z_mid /= double(points.size());
+  // a torus of tube radius 0.04 diag whose outer side is 0.1 diag beyond the hand
+  const double r = 0.04 * diag, R = 0.12 * diag;
+  const V centre(x_max + 0.1 * diag + R + r, y_mid, z_mid);
+  for(const V& p : torus(8000, R, r).points) points.push_back(K::Point_3(p[0] + centre[0], p[1] + centre[1], p[2] + centre[2]));
+  const Run run(points);
+  CHECK(run.topology.components == 2);
+  CHECK(run.skeletonization->statistics().objects == 2);
+  CHECK(edges_across(run.skeleton, x_max + 0.05 * diag) == 0);
+  // the torus part is one cycle
+  Skeleton torus_part;
+  std::map<Skeleton::vertex_descriptor, Skeleton::vertex_descriptor> copy;
+  for(auto v : CGAL::make_range(boost::vertices(run.skeleton)))
+    if(run.skeleton[v].point.x() > x_max + 0.05 * diag) copy[v] = boost::add_vertex(run.skeleton[v], torus_part);
+  for(auto e : CGAL::make_range(boost::edges(run.skeleton)))
+  {
+    auto s = copy.find(boost::source(e, run.skeleton)), t = copy.find(boost::target(e, run.skeleton));
+    if(s != copy.end() && t != copy.end()) boost::add_edge(s->second, t->second, torus_part);
+  }
+  const test_support::Topology torus_topology = test_support::topology(torus_part);
+  INFO(torus_topology);
+  CHECK(torus_topology.components == 1);
+  CHECK(torus_topology.cycles == 1);
+  check_skeleton_invariants(run.skeleton, run.points.size(), 2);
+}
+
+TEST_CASE("A missing patch inside one object leaves it one object", "[skeleton][objects]")
+{
+  // a ball of radius 0.8 cut out of the side of a capped cylinder: a hole, not a separation
+  const Sample full = capped_cylinder(12000, 1, 10);
+  std::vector<V> kept;
+  for(const V& p : full.points)
+    if((p - V(1, 0, 5)).norm() > 0.8) kept.push_back(p);
+  REQUIRE(kept.size() < full.points.size());
+  const Run run(to_points(kept));
+  CHECK(run.skeletonization->statistics().objects == 1);
+  CHECK(run.topology.endpoints == 2);
+  CHECK(run.topology.junctions == 0);
   check_skeleton_invariants(run.skeleton, run.points.size());
 }
 

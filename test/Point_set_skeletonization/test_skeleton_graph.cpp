@@ -393,10 +393,25 @@ TEST_CASE("the guarded EMST defers edges through the air", "[construction]")
   CHECK(crossings(plain) > 0);
 
   Skeleton_graph guarded = make_graph(p);
-  psi::connect_skeletal_points(guarded, inside);
+  psi::connect_skeletal_points(guarded, inside, std::vector<std::size_t>(p.size(), 0));
   CHECK(crossings(guarded) == 0);
   CHECK(guarded.number_of_edges() == p.size() - 1);
   check_simple_and_connected(guarded);
+
+  // Without the palm the fingers are two objects: one tree each, no edge through the air.
+  // As one object, they are joined by one such edge, as a last resort.
+  const std::vector<Vec3> fingers(p.begin(), p.end() - 1);
+  const psi::Segment_test along = [](const Vec3& a, const Vec3& b) { return std::abs(a.y() - b.y()) < 0.01; };
+  std::vector<std::size_t> object(fingers.size());
+  for(std::size_t i = 0; i < fingers.size(); ++i) object[i] = fingers[i].y() > 0.04 ? 1 : 0;
+  Skeleton_graph apart = make_graph(fingers);
+  psi::connect_skeletal_points(apart, along, object);
+  CHECK(apart.number_of_edges() == fingers.size() - 2);
+  for(const Edge& e : edge_set(apart)) CHECK(object[e.first] == object[e.second]);
+  Skeleton_graph joined = make_graph(fingers);
+  psi::connect_skeletal_points(joined, along, std::vector<std::size_t>(fingers.size(), 0));
+  CHECK(joined.number_of_edges() == fingers.size() - 1);
+  check_simple_and_connected(joined);
 }
 
 // ---------------------------------------------------------------------------------------

@@ -243,6 +243,26 @@ public:
   /// sets `max_relevant_point_visits()` and returns `*this`. \pre `v > 0`
   Parameters& max_relevant_point_visits(std::size_t v) { CGAL_precondition(v > 0); m_max_visits = v; return *this; }
 
+  /// the largest number of points oriented by CGAL's minimum spanning tree (Section 4.2 (a)).
+  /// Beyond it, the tree orients an evenly spread subset of that many points and every other
+  /// point takes the sign of its nearest oriented neighbour with a similar normal. Not in the
+  /// paper; the tree's graph takes about 1.8 kB per point (1.8 GB at a million points).
+  /// %Default: 250000. Range: at least 1000.
+  std::size_t max_orientation_points() const { return m_max_orientation_points; }
+  /// sets `max_orientation_points()` and returns `*this`. \pre `v >= 1000`
+  Parameters& max_orientation_points(std::size_t v) { CGAL_precondition(v >= 1000); m_max_orientation_points = v; return *this; }
+
+  /// how far apart two objects must be. Two input points belong to one object when a chain of
+  /// k-nearest-neighbour links joins them, each link shorter than this factor times the smaller
+  /// mean distance of its two ends to their 6 nearest neighbours. The skeleton links two objects
+  /// only by segments inside the shape, never through the air. A hole in a surface leaves it
+  /// connected, so that missing data inside one object does not split it. Not in the paper,
+  /// which merges all components into one.
+  /// %Default: 3. Range: positive.
+  double object_link_factor() const { return m_object_link_factor; }
+  /// sets `object_link_factor()` and returns `*this`. \pre `v > 0`
+  Parameters& object_link_factor(double v) { CGAL_precondition(v > 0); m_object_link_factor = v; return *this; }
+
   /// how the affinity tensor of Section 5.1 is decomposed.
   /// Not a setting of the paper, whose reading of its mode-n unfoldings is ambiguous.
   /// %Default: `Tensor_reading::Slices`. Range: the values of `Tensor_reading`.
@@ -435,6 +455,8 @@ private:
   int m_expected_genus = -1;
   std::size_t m_smoothing_passes = 1;
   std::size_t m_min_points = 300;
+  std::size_t m_max_orientation_points = 250000;
+  double m_object_link_factor = 3;
 };
 
 } // namespace Point_set_skeletonization

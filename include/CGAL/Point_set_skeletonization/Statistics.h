@@ -79,6 +79,7 @@ struct Statistics
   std::size_t skeleton_vertices = 0;     ///< vertices of the result
   std::size_t skeleton_edges = 0;        ///< edges of the result
   std::size_t skeleton_components = 0;   ///< connected components of the result
+  std::size_t objects = 0;               ///< objects (components of the points at the sampling scale) with a skeleton
   /// @}
 
   /// wall-clock seconds per stage, in the order the stages ran

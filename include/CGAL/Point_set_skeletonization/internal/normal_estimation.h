@@ -15,11 +15,13 @@
 #include <CGAL/Point_set_skeletonization/internal/pipeline_data.h>
 #include <CGAL/Point_set_skeletonization/internal/conversions.h>
 #include <CGAL/Point_set_skeletonization/internal/Neighbor_search.h>
+#include <CGAL/Point_set_skeletonization/internal/parallel_for.h>
 #include <CGAL/pca_estimate_normals.h>
 #include <CGAL/mst_orient_normals.h>
 #include <CGAL/property_map.h>
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <numeric>
 #include <vector>
@@ -66,34 +68,105 @@ inline bool orient_outwards(const std::vector<Vec3>& positions, const std::vecto
   return true;
 }
 
-// Orients `normals` (unit or zero) consistently with CGAL's minimum spanning tree, then
-// outwards.
-template <class GT>
+// Orients the points not yet oriented in waves: in each wave, a point with an oriented
+// neighbour (of the previous waves) takes the sign of its nearest such neighbour whose
+// normal is within 30 degrees of its own line, or of its nearest one if none is. The
+// nearest-first choice keeps a point on its own sheet where two sheets are close, like the
+// tree's graph. Each wave reads only earlier waves, so the result does not depend on threads.
+template <class ConcurrencyTag>
+void propagate_orientation(const Neighbor_lists& neighbors, std::vector<Vec3>& normals, std::vector<char>& oriented)
+{
+  const std::size_t n = normals.size();
+  const double similar = std::cos(30. * 3.14159265358979323846 / 180.);
+  std::vector<char> next = oriented;
+  for(bool changed = true; changed;)
+  {
+    parallel_for<ConcurrencyTag>(n, [&](std::size_t i)
+    {
+      if(oriented[i] || normals[i].squaredNorm() == 0) return;
+      std::size_t source = no_index;
+      for(const std::size_t* it = neighbors.begin(i); it != neighbors.end(i); ++it)
+      {
+        if(!oriented[*it]) continue;
+        if(source == no_index) source = *it;
+        if(std::abs(normals[*it].dot(normals[i])) >= similar) { source = *it; break; }
+      }
+      if(source == no_index) return;
+      if(normals[source].dot(normals[i]) < 0) normals[i] = -normals[i];
+      next[i] = 1;
+    });
+    changed = next != oriented;
+    oriented = next;
+  }
+}
+
+// Orients `normals` (unit or zero) consistently with CGAL's minimum spanning tree, each
+// object by its own tree, then each object outwards. Beyond `max_points` points, the trees
+// orient every (n / max_points)-th point of the internal (Morton) order, an evenly spread
+// subset, and the others are oriented in waves from it (see propagate_orientation).
+template <class ConcurrencyTag, class GT>
 void orient_normals(const std::vector<typename GT::Point_3>& points, const std::vector<Vec3>& positions,
-                    std::size_t k_geom, const GT& traits, Normal_estimation_result& result)
+                    const Neighbor_lists& neighbors, std::size_t k_geom, std::size_t max_points,
+                    const GT& traits, Normal_estimation_result& result)
 {
   typedef typename GT::Vector_3 Vector;
   const std::size_t n = points.size();
-  std::vector<Vector> normals(n);
-  for(std::size_t i = 0; i < n; ++i) normals[i] = to_vector(traits, result.normals[i]);
-  std::vector<std::size_t> indices(n);
-  std::iota(indices.begin(), indices.end(), std::size_t(0));
+  std::vector<std::size_t> subset;
+  if(n <= max_points)
+  {
+    subset.resize(n);
+    std::iota(subset.begin(), subset.end(), std::size_t(0));
+  }
+  else
+    for(std::size_t i = 0; i < n; ++i)
+      if((i + 1) * max_points / n > i * max_points / n) subset.push_back(i);
+
+  std::vector<Vector> normals(n, Vector(0, 0, 0));
+  for(std::size_t i : subset) normals[i] = to_vector(traits, result.normals[i]);
   auto np = CGAL::parameters::point_map(CGAL::make_property_map(points))
                              .normal_map(CGAL::make_property_map(normals)).geom_traits(traits);
-  // mst_orient_normals reorders the range it gets: it gets the index vector, and the maps
-  // keyed by index keep the results in input order.
-  auto first_unoriented = CGAL::mst_orient_normals(indices, static_cast<unsigned int>(k_geom), np);
-  result.oriented.assign(n, 1);
-  for(auto it = first_unoriented; it != indices.end(); ++it) result.oriented[*it] = 0;
+  // The tree orients the component of its k-NN graph that holds the highest point; the
+  // points it did not reach (another object, apart by more than the k-NN distance) are
+  // oriented by another tree, one object after the other. mst_orient_normals reorders the
+  // range it gets: it gets index vectors, and the maps keyed by index keep the results.
+  std::vector<std::vector<std::size_t> > components;
+  std::vector<std::size_t> remaining = subset;
+  while(remaining.size() > k_geom)
+  {
+    std::vector<std::size_t> indices = remaining;
+    const auto first_unoriented = CGAL::mst_orient_normals(indices, static_cast<unsigned int>(k_geom), np);
+    if(first_unoriented == indices.begin()) break;
+    components.emplace_back(indices.begin(), first_unoriented);
+    remaining.assign(first_unoriented, indices.end());
+  }
 
-  for(std::size_t i = 0; i < n; ++i)
+  result.oriented.assign(n, 0);
+  for(const auto& component : components)
+    for(std::size_t i : component) result.oriented[i] = 1;
+  for(std::size_t i : subset)
   {
     const Vec3 v = to_vec3(traits, normals[i]);
     const double len = v.norm();
     result.normals[i] = len > 0 ? Vec3(v / len) : Vec3::Zero();
     if(len == 0) result.oriented[i] = 0;
   }
-  result.flipped_globally = orient_outwards(positions, result.oriented, result.normals);
+  // each object outwards on its own
+  std::size_t largest = 0;
+  for(const auto& component : components)
+  {
+    std::vector<Vec3> component_positions;
+    std::vector<Vec3> component_normals;
+    for(std::size_t i : component)
+    {
+      component_positions.push_back(positions[i]);
+      component_normals.push_back(result.normals[i]);
+    }
+    const bool flipped = orient_outwards(component_positions, std::vector<char>(component.size(), 1), component_normals);
+    if(flipped)
+      for(std::size_t i : component) result.normals[i] = -result.normals[i];
+    if(component.size() > largest) { largest = component.size(); result.flipped_globally = flipped; }
+  }
+  if(subset.size() < n) propagate_orientation<ConcurrencyTag>(neighbors, result.normals, result.oriented);
   result.unoriented_count = std::size_t(std::count(result.oriented.begin(), result.oriented.end(), 0));
 }
 
@@ -102,8 +175,8 @@ void orient_normals(const std::vector<typename GT::Point_3>& points, const std::
 template <class ConcurrencyTag, class GT>
 bool estimate_oriented_normals(const std::vector<typename GT::Point_3>& points,
                                const std::vector<Vec3>& positions,
-                               std::size_t k_geom, const GT& traits,
-                               const std::function<bool(double)>& callback,
+                               const Neighbor_lists& neighbors, std::size_t k_geom, std::size_t max_points,
+                               const GT& traits, const std::function<bool(double)>& callback,
                                Normal_estimation_result& result)
 {
   typedef typename GT::Vector_3 Vector;
@@ -122,7 +195,7 @@ bool estimate_oriented_normals(const std::vector<typename GT::Point_3>& points,
   if(!go_on) return false;
   result.normals.resize(n);
   for(std::size_t i = 0; i < n; ++i) result.normals[i] = to_vec3(traits, normals[i]);
-  orient_normals(points, positions, k_geom, traits, result);
+  orient_normals<ConcurrencyTag>(points, positions, neighbors, k_geom, max_points, traits, result);
   return true;
 }
 

@@ -14,6 +14,7 @@
 // algorithm, so the graph is the Euclidean minimum spanning tree. Edges are ordered by
 // (squared length, smaller index, larger index), which makes the tree unique.
 
+#include <CGAL/Point_set_skeletonization/internal/Disjoint_sets.h>
 #include <CGAL/Point_set_skeletonization/internal/Skeleton_graph.h>
 #include <CGAL/Point_set_skeletonization/internal/pipeline_data.h>
 
@@ -25,7 +26,6 @@
 
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/kruskal_min_spanning_tree.hpp>
-#include <boost/pending/disjoint_sets.hpp>
 
 #include <algorithm>
 #include <cstddef>
@@ -177,12 +177,16 @@ euclidean_minimum_spanning_tree(const std::vector<Vec3>& points,
 }
 
 /// the same tree, except that edges whose segment fails `segment_inside` are only used
-/// after all the others (deferred to the end of Kruskal). The test is evaluated only for
-/// edges that would join two components at their turn, which gives the same tree as
-/// testing every edge first.
-inline std::vector<std::pair<std::size_t, std::size_t> >
-guarded_minimum_spanning_tree(const std::vector<Vec3>& points, const Segment_test& segment_inside,
-                              std::size_t complete_graph_limit = emst_complete_graph_limit)
+/// after all the others (deferred to the end of Kruskal), and then only between points for
+/// which `may_bridge(a, b)` holds (points of one object): the result is a forest with one
+/// tree per object when objects are apart. The segment test is evaluated only for edges
+/// that would join two components at their turn, which gives the same tree as testing
+/// every edge first.
+template <class Bridge_test>
+std::vector<std::pair<std::size_t, std::size_t> >
+guarded_minimum_spanning_forest(const std::vector<Vec3>& points, const Segment_test& segment_inside,
+                                const Bridge_test& may_bridge,
+                                std::size_t complete_graph_limit = emst_complete_graph_limit)
 {
   const std::size_t n = points.size();
   std::vector<std::pair<std::size_t, std::size_t> > tree;
@@ -190,27 +194,35 @@ guarded_minimum_spanning_tree(const std::vector<Vec3>& points, const Segment_tes
   std::vector<Emst_edge> edges;
   emst_candidate_edges(points, complete_graph_limit, edges);
 
-  boost::disjoint_sets_with_storage<> sets(n);
+  Disjoint_sets sets(n);
   std::vector<std::size_t> deferred;
   for(std::size_t r = 0; r < edges.size() && tree.size() + 1 < n; ++r)
   {
     const Emst_edge& e = edges[r];
-    const std::size_t ra = sets.find_set(e.a), rb = sets.find_set(e.b);
-    if(ra == rb) continue;
+    if(sets.find(e.a) == sets.find(e.b)) continue;
     if(!segment_inside(points[e.a], points[e.b])) { deferred.push_back(r); continue; }
-    sets.link(ra, rb);
+    sets.unite(e.a, e.b);
     tree.emplace_back(e.a, e.b);
   }
   for(std::size_t r : deferred)
   {
     if(tree.size() + 1 >= n) break;
     const Emst_edge& e = edges[r];
-    const std::size_t ra = sets.find_set(e.a), rb = sets.find_set(e.b);
-    if(ra == rb) continue;
-    sets.link(ra, rb);
+    if(sets.find(e.a) == sets.find(e.b) || !may_bridge(e.a, e.b)) continue;
+    sets.unite(e.a, e.b);
     tree.emplace_back(e.a, e.b);
   }
-  CGAL_postcondition(tree.size() == n - 1);
+  return tree;
+}
+
+/// the guarded tree when everything may be bridged: one tree.
+inline std::vector<std::pair<std::size_t, std::size_t> >
+guarded_minimum_spanning_tree(const std::vector<Vec3>& points, const Segment_test& segment_inside,
+                              std::size_t complete_graph_limit = emst_complete_graph_limit)
+{
+  std::vector<std::pair<std::size_t, std::size_t> > tree = guarded_minimum_spanning_forest(
+    points, segment_inside, [](std::size_t, std::size_t) { return true; }, complete_graph_limit);
+  CGAL_postcondition(tree.size() + 1 == points.size() || points.size() < 2);
   return tree;
 }
 
@@ -241,14 +253,17 @@ inline void connect_skeletal_points(Skeleton_graph& g)
   skeleton_graph_construction_impl::add_tree(g, live, euclidean_minimum_spanning_tree(positions));
 }
 
-/// adds the spanning tree of the live vertices in which edges failing
+/// adds the spanning forest of the live vertices in which edges failing
 /// `segment_inside(a, b)` come after all others, so that touching limbs are not linked
-/// through the air when an inside path exists.
-inline void connect_skeletal_points(Skeleton_graph& g, const Segment_test& segment_inside)
+/// through the air when an inside path exists, and in which such edges only link vertices
+/// of the same object (`object[v]`, by vertex index of `g`).
+inline void connect_skeletal_points(Skeleton_graph& g, const Segment_test& segment_inside,
+                                    const std::vector<std::size_t>& object)
 {
   const std::vector<std::size_t> live = g.live_vertices();
   const std::vector<Vec3> positions = skeleton_graph_construction_impl::live_positions(g, live);
-  skeleton_graph_construction_impl::add_tree(g, live, guarded_minimum_spanning_tree(positions, segment_inside));
+  skeleton_graph_construction_impl::add_tree(g, live, guarded_minimum_spanning_forest(
+    positions, segment_inside, [&](std::size_t a, std::size_t b) { return object[live[a]] == object[live[b]]; }));
 }
 
 } // namespace internal
