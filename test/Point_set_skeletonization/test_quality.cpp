@@ -586,3 +586,20 @@ TEST_CASE("Quality: the Y keeps its topology under 0.3% noise, 20% removal and 2
     CHECK(run.errors.topology_matches);
   }
 }
+
+TEST_CASE("Quality: the paper's Table 5 scenario, the stick human with 10, 20 and 40% of the points missing",
+          "[quality][pipeline][missing]")
+{
+  // Table 5 of the paper: centredness about 0.83 at 41% missing data. Centredness is scored on
+  // the clean sample, the topology against the true curves.
+  const Shape shape = GT_shapes::stick_human<K>();
+  const Sample clean = GT_shapes::sample_surface(shape, 20000, 26);
+  for(double missing : {0.1, 0.2, 0.4})
+  {
+    const Sample input = GT_shapes::perturb(shape, clean, {GT_shapes::Perturbation_kind::Uniform_removal, missing, 27});
+    const Quality_run run(shape, input, clean);
+    INFO(missing * 100 << "% missing: " << run.report());
+    CHECK(run.errors.topology_matches);
+    CHECK(run.centredness >= 0.83);
+  }
+}

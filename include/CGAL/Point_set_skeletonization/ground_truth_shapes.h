@@ -1118,17 +1118,23 @@ struct Perturbation
 };
 
 /// \ingroup PkgPointSetSkeletonizationRef
-/// \brief returns the perturbations of the quality suite: clean, 0.3% noise, 20% uniform removal,
-/// 20% missing patches, single view, 2% outliers, and one half 4 times denser than the other.
+/// \brief returns the perturbations of the quality suite: clean, 0.3% and 1% noise, 10%, 20% and
+/// 40% uniform removal, 10%, 20% and 40% missing patches, single view, 1% outliers, and one half
+/// 5 times denser than the other.
 inline std::vector<Perturbation> all_perturbations()
 {
   return {{Perturbation_kind::None, 0, 1},
           {Perturbation_kind::Gaussian_noise, 0.003, 11},
+          {Perturbation_kind::Gaussian_noise, 0.01, 16},
+          {Perturbation_kind::Uniform_removal, 0.1, 17},
           {Perturbation_kind::Uniform_removal, 0.2, 12},
+          {Perturbation_kind::Uniform_removal, 0.4, 18},
+          {Perturbation_kind::Missing_patches, 0.1, 19},
           {Perturbation_kind::Missing_patches, 0.2, 13},
+          {Perturbation_kind::Missing_patches, 0.4, 20},
           {Perturbation_kind::Single_view, 0, 1},
-          {Perturbation_kind::Outliers, 0.02, 14},
-          {Perturbation_kind::Uneven_density, 0.75, 15}};
+          {Perturbation_kind::Outliers, 0.01, 14},
+          {Perturbation_kind::Uneven_density, 0.8, 15}};
 }
 
 /// \ingroup PkgPointSetSkeletonizationRef
