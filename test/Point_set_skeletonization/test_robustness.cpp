@@ -450,6 +450,24 @@ TEST_CASE("Two skeletonizations in two threads at once equal the runs one after 
   }
 }
 
+// ---- paper mode -----------------------------------------------------------------------------
+
+// Known library bug 1 (issue #8): with Relevant_point_rule::Paper_nearest no feature point is
+// "on ray", and compute_relevant_points() builds internal::Neighbor_search on the empty vector
+// of on-ray points: CGAL::make_property_map(points) takes &points[0] (a null reference, reported
+// by UBSan) and Kd_tree::build() fails CGAL_assertion(!pts.empty()) when CGAL's assertions are on
+// (a Debug build), or reads *pts.begin() (a null read at -O1 with CGAL_NO_ASSERTIONS). Release
+// builds happen to survive. scripts/run_sanitizer_tests.sh leaves this test out until it is fixed.
+TEST_CASE("Paper mode gives a valid skeleton (known bug 1)", "[robustness][paper][!mayfail]")
+{
+  const Points points = human_points();
+  Parallel_skeletonization sk(points);
+  sk.set_options(PSS::Parameters::paper_mode());
+  Skeleton skeleton;
+  REQUIRE(sk(skeleton));
+  check_valid(skeleton, points);
+}
+
 // ---- bad input ------------------------------------------------------------------------------
 
 TEST_CASE("Non-finite coordinates: Invalid_input::Non_finite_coordinate", "[robustness][input]")
@@ -571,20 +589,58 @@ TEST_CASE("Coordinates around 1e12 and 1e-12: the right topology or Invalid_inpu
     CHECK(topology(skeleton) == topology(original));
     CHECK(human_topology(skeleton, inverse, c.scale) == stick_human().expected_topology());
     // At 1e12 a coordinate has an ulp of 1.2e-4, about 1e-3 of the point spacing: the input
-    // itself moves. The skeleton must be that of the rounded input: the moved points brought
-    // back (for a translation the subtraction is exact), skeletonized near the origin, then
-    // moved again.
+    // itself moves. `rounded` is the skeleton of the rounded input: the moved points brought
+    // back (for a translation the subtraction is exact, so `moved` is `rounded` translated
+    // exactly), skeletonized near the origin, then moved again.
     // (for a scaling alone, the rounding of the input is relative and negligible)
     const Skeleton rounded = c.offset == V::Zero() ? original : skeletonize(transformed(moved, inverse));
     const double d_rounded = hausdorff(transformed(rounded, f, c.scale), skeleton);
     const double d_original = hausdorff(transformed(original, f, c.scale), skeleton);
     WARN(c.name << ": Hausdorff to the skeleton of the rounded input " << d_rounded / (c.scale * diag)
          << " of the diagonal, to that of the exact input " << d_original / (c.scale * diag));
+    // 1% of the diagonal (measured: 0 to the rounded input, 0.7% to the exact one at 1e12)
     CHECK(d_rounded <= 0.01 * c.scale * diag);
-    // and the rounding of the input moves the skeleton by no more than a tube radius (0.35
-    // for the arms, 2.6% of the diagonal of 13.3)
-    CHECK(d_original <= 0.35 * c.scale);
+    CHECK(d_original <= 0.01 * c.scale * diag);
   }
+}
+
+// Known library bug 2 (issue #8): copy_and_check_input() sizes the grid that merges duplicates
+// with 1e-9 x (hi - lo).norm(), which squares the extents: it overflows to infinity beyond about
+// 1e154 and underflows to 0 below about 1e-154, and then every point falls in one cell, so that
+// a shape of thousands of distinct points is rejected as "too few distinct points: 1". (The
+// covariance test overflows a little earlier, near 1e153, and calls the shape coplanar.)
+TEST_CASE("Scales 1e150 to 1e200 and 1e-150 to 1e-200: the right topology or the right Invalid_input (known bug 2)",
+          "[robustness][input][!mayfail]")
+{
+  const Points clean = human_points(5000);
+  for(const double scale : {1e150, 1e-150, 1e200, 1e-200})
+  {
+    INFO("scale " << scale);
+    const Points moved = transformed(clean, [&](const V& p) { return V(scale * p); });
+    Skeleton skeleton;
+    const int code = invalid_input_code(moved, &skeleton);
+    if(code >= 0)
+    {
+      // 5000 distinct points around a volume: neither reason applies
+      CHECK(code != int(PSS::Invalid_input::Too_few_points));
+      CHECK(code != int(PSS::Invalid_input::Degenerate_point_set));
+      continue;
+    }
+    check_valid(skeleton, moved);
+    CHECK(human_topology(skeleton, [&](const V& p) { return V(p / scale); }, scale) == stick_human().expected_topology());
+  }
+}
+
+// Known library bug 2, second part: when the range of a coordinate overflows (points at -1e308
+// and 1e308), (x - lo) / cell is inf / inf and the NaN is converted to std::int64_t: undefined
+// behaviour (UBSan: "-nan is outside the range of representable values of type 'long'").
+// scripts/run_sanitizer_tests.sh leaves this test out until it is fixed.
+TEST_CASE("A coordinate range beyond the double range: Invalid_input (known bug 2)", "[robustness][input]")
+{
+  Points points = human_points(5000);
+  points.push_back(Point(1e308, 0, 0));
+  points.push_back(Point(-1e308, 0, 0));
+  CHECK(invalid_input_code(points) >= 0);
 }
 
 TEST_CASE("Input normals of zero length or non-finite mark unused points", "[robustness][input][normals]")
@@ -649,14 +705,28 @@ TEST_CASE("Input normals of zero length or non-finite mark unused points", "[rob
     CHECK(human_topology(skeleton) == stick_human().expected_topology());
   }
 
-  SECTION("one non-zero normal only: Invalid_input or a valid skeleton")
+}
+
+// Known bug 1 (see "Paper mode" above): with one usable normal no feature point is on ray.
+TEST_CASE("One non-zero input normal: Invalid_input or a valid skeleton (known bug 1)", "[robustness][input][normals][!mayfail]")
+{
+  const Ground_truth::Sample<K> sample = Ground_truth::sample_surface(stick_human(), 10000, 21);
+  Points_with_normals pn;
+  for(std::size_t i = 0; i < sample.points.size(); ++i)
+    pn.emplace_back(sample.points[i], i == 7 ? sample.normals[i] : Vector(0, 0, 0));
+  Skeletonization_with_normals sk(pn, First_map());
+  sk.set_input_normals(Second_map());
+  Skeleton skeleton;
+  bool done = false;
+  try { done = sk(skeleton); }
+  catch(const PSS::Invalid_input& e)
   {
-    std::vector<Vector> normals(points.size(), Vector(0, 0, 0));
-    normals[7] = sample.normals[7];
-    Skeleton skeleton;
-    const int code = run(with(normals), skeleton);
-    if(code >= 0) WARN("one normal: Invalid_input code " << code);
+    CHECK(boost::num_vertices(skeleton) == 0);
+    WARN("one normal: Invalid_input code " << int(e.code()) << ": " << e.what());
+    return;
   }
+  REQUIRE(done);
+  check_valid(skeleton, sample.points);
 }
 
 TEST_CASE("10% outliers in the bounding box: no crash, a valid skeleton or Invalid_input", "[robustness][input]")
