@@ -2,7 +2,8 @@
 # Installs the Debian 12 packages the project needs (as root, or through sudo).
 set -euo pipefail
 packages=(cmake g++ make libcgal-dev libeigen3-dev libspectra-dev catch2 libboost-graph-dev
-          libboost-program-options-dev libtbb-dev libgmp-dev libmpfr-dev librsvg2-bin doxygen)
+          libboost-program-options-dev libtbb-dev libgmp-dev libmpfr-dev librsvg2-bin doxygen
+          clang libclang-rt-14-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
