@@ -36,12 +36,13 @@ known=0
 unknown=0
 for f in "$artifacts"/*; do
   [ -f "$f" ] || continue
-  if [[ "$(basename "$f")" == crash-* ]] && "$fuzzer" "$f" 2>&1 | grep -q -E "$known_bug_1"; then
+  replay=$("$fuzzer" "$f" 2>&1 || true)
+  if [[ "$(basename "$f")" == crash-* ]] && grep -q -E "$known_bug_1" <<< "$replay"; then
     known=$((known + 1))
   else
     unknown=$((unknown + 1))
     echo "fuzz: FINDING $f"
-    "$fuzzer" "$f" 2>&1 | grep -E -A12 'ERROR|runtime error|finding' | head -n 30 || true
+    grep -E -A12 'ERROR|runtime error|finding' <<< "$replay" | head -n 30 || true
   fi
 done
 echo "fuzz: libFuzzer exit $status, $known input(s) hitting known library bug 1, $unknown new finding(s)"
