@@ -31,7 +31,8 @@ status=0
 
 # Known library bugs (issue #8), recognised by their stacks: remove each once it is fixed.
 #   bug 1: internal::Neighbor_search built on an empty vector (Kd_tree::build on no point)
-known_bug_1='Neighbor_search<.*>::Neighbor_search'
+#   CGAL 5.5's PLY reader: null dynamic_cast for properties of unexpected types (not ours)
+known_bug_1='Neighbor_search<.*>::Neighbor_search|CGAL::IO::internal::PLY_read_typed_number<.*>::buffer'
 known=0
 unknown=0
 for f in "$artifacts"/*; do
@@ -45,5 +46,5 @@ for f in "$artifacts"/*; do
     grep -E -A12 'ERROR|runtime error|finding' <<< "$replay" | head -n 30 || true
   fi
 done
-echo "fuzz: libFuzzer exit $status, $known input(s) hitting known library bug 1, $unknown new finding(s)"
+echo "fuzz: libFuzzer exit $status, $known input(s) hitting known bugs, $unknown new finding(s)"
 [ "$unknown" -eq 0 ] && { [ "$status" -eq 0 ] || [ "$known" -gt 0 ]; }
