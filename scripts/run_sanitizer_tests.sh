@@ -13,15 +13,14 @@ build=${BUILD_DIR:-build-asan}
 cmake -S . -B "$build" -DCMAKE_CXX_COMPILER="${PSS_SANITIZER_CXX:-clang++}" -DPSS_SANITIZE=ON \
       -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -DNDEBUG" \
       -DPSS_BUILD_BENCHMARKS=OFF -DPSS_BUILD_DOC=OFF
-# Known library bugs (issue #8), whose tests stop on UBSan's report: remove each once fixed.
-# Bug 1, internal::Neighbor_search built on an empty vector (always with the Paper_nearest rule):
-# the first three. Bug 2, a coordinate range beyond the double range converts a NaN to an
-# integer: the last one.
-exclude="test_front_stages: Cylinder with analytic normals: the ray tube removes the bias|test_robustness: Paper mode|test_robustness: One non-zero input normal|test_robustness: A coordinate range beyond the double range"
+# test_quality is left out: the same stages as test_pipeline on larger inputs, 40-70 s per test
+# under ASan, which would take CI past its 30 minutes.
+targets="test_front_stages test_clustering test_skeleton_graph test_io test_pipeline test_robustness skeletonize_point_set"
+exclude="test_quality|NOT_BUILT"
 if [ "${PSS_SANITIZE_EXAMPLES:-0}" = 1 ]; then
   cmake --build "$build" -j"$(nproc)"
 else
-  cmake --build "$build" --target pss_tests -j"$(nproc)"
+  cmake --build "$build" --target $targets -j"$(nproc)"
   exclude="$exclude|compilation_of__|execution___of__|check_build_system|Point_set_skeletonization_(Setup|Cleanup)Fixture"
 fi
 export ASAN_OPTIONS=detect_leaks=1

@@ -846,6 +846,16 @@ private:
     // cell size): they would make 1/|p_j - p_i| of Eq. (3) infinite.
     Vec3 lo = input[0], hi = input[0];
     for(const Vec3& p : input) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
+    // Squared distances must stay within double arithmetic; all points identical is left to
+    // the duplicate check below.
+    const double extent = (hi - lo).maxCoeff();
+    if(!(extent <= 1e150) || (extent > 0 && extent < 1e-150))
+    {
+      std::ostringstream s;
+      s << "the points span " << extent << " along an axis: beyond 1e150 or below 1e-150, squared distances "
+        << "overflow or underflow; rescale the points";
+      throw Invalid_input(Invalid_input::Coordinate_range, s.str());
+    }
     const double cell = 1e-9 * (hi - lo).norm();
     std::vector<std::array<std::int64_t, 3> > keys(n);
     for(std::size_t i = 0; i < n; ++i)

@@ -26,7 +26,8 @@ public:
     Non_finite_coordinate,  ///< a coordinate is NaN or infinite
     Degenerate_point_set,   ///< all points (nearly) collinear or coplanar: no volume to skeletonize
     No_oriented_normal,     ///< no normal could be oriented
-    No_skeleton             ///< no feature point found a relevant point: nothing to build on
+    No_skeleton,            ///< no feature point found a relevant point: nothing to build on
+    Coordinate_range        ///< the extent of the points is beyond 1e150 or below 1e-150: squared distances would overflow or underflow
   };
   /// creates the exception with its reason and its message (returned by `what()`)
   Invalid_input(Code code, const std::string& message) : std::runtime_error(message), m_code(code) {}

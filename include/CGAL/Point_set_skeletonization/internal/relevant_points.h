@@ -339,7 +339,8 @@ Relevant_point_result compute_relevant_points(const Neighbor_search<GT>& search,
     on_ray_points.emplace_back(p[0], p[1], p[2]);
   }
   const bool bounded = settings.rule == Point_set_skeletonization::Relevant_point_rule::Ray_tube && !on_ray.empty();
-  const Neighbor_search<Local_kernel> on_ray_search(on_ray_points);
+  std::unique_ptr<const Neighbor_search<Local_kernel> > on_ray_search;  // not on no points
+  if(bounded) on_ray_search.reset(new Neighbor_search<Local_kernel>(on_ray_points));
   parallel_for<ConcurrencyTag>(features.size(), [&](std::size_t i)
   {
     if(result.status[i] != Pair_status::No_relevant_point) return;
@@ -348,7 +349,7 @@ Relevant_point_result compute_relevant_points(const Neighbor_search<GT>& search,
     {
       const Vec3& p = positions[features[i]];
       std::vector<std::size_t> nb;
-      on_ray_search.k_nearest(Local_kernel::Point_3(p[0], p[1], p[2]), settings.reference_neighbors, nb);
+      on_ray_search->k_nearest(Local_kernel::Point_3(p[0], p[1], p[2]), settings.reference_neighbors, nb);
       double mean = 0;
       for(std::size_t q : nb) mean += result.pairs[on_ray[q]].length;
       max_length = 1.0 * settings.long_pair_factor * mean / double(nb.size());
