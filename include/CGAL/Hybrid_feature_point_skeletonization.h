@@ -879,7 +879,6 @@ private:
     // order of the input.
     {
       std::vector<std::uint64_t> code(n, 0);
-      const double extent = (hi - lo).maxCoeff();
       for(std::size_t i : m_internal_to_input)
         code[i] = Point_set_skeletonization::internal::morton_code(input[i], lo, extent);
       std::sort(m_internal_to_input.begin(), m_internal_to_input.end(), [&](std::size_t a, std::size_t b)
@@ -931,8 +930,7 @@ private:
     m_neighbors.k = (std::max)({m_options.number_of_neighbors(), m_options.number_of_geometry_neighbors() - 1, std::size_t(6)});
     m_neighbors.k = (std::min)(m_neighbors.k, m_points.size() - 1);
     m_neighbors.indices.assign(m_points.size() * m_neighbors.k, 0);
-    std::vector<double>& spacing = m_spacing;
-    spacing.assign(m_points.size(), 0.);
+    m_spacing.assign(m_points.size(), 0.);
     Point_set_skeletonization::internal::parallel_for<ConcurrencyTag>(m_points.size(), [&](std::size_t i)
     {
       std::vector<std::size_t> nb;
@@ -940,9 +938,9 @@ private:
       std::copy(nb.begin(), nb.end(), m_neighbors.indices.begin() + std::ptrdiff_t(i * m_neighbors.k));
       double sum = 0;
       for(std::size_t j = 0; j < 6; ++j) sum += (m_positions[nb[j]] - m_positions[i]).norm();
-      spacing[i] = sum / 6.;
+      m_spacing[i] = sum / 6.;
     });
-    m_stats.average_spacing = std::accumulate(spacing.begin(), spacing.end(), 0.) / double(spacing.size());
+    m_stats.average_spacing = std::accumulate(m_spacing.begin(), m_spacing.end(), 0.) / double(m_spacing.size());
   }
 
   // input
