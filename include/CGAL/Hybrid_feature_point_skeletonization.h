@@ -368,7 +368,11 @@ public:
       }
     }
     m_stats.thin_pairs = thin;
-    m_stats.thin_part_warning = with_pair > 0 && double(thin) > 0.2 * double(with_pair);
+    // Thin parts show either as short chords or, thinner than the reach of the orientation
+    // (both sides get normals of one sign), as feature points that find no opposite side;
+    // so do single-view scans and open sheets.
+    m_stats.thin_part_warning = (with_pair > 0 && double(thin) > 0.2 * double(with_pair)) ||
+                                2 * m_stats.pairs_without_relevant_point > nf;
 
     Point_set_skeletonization::internal::Shifting_settings settings;
     settings.k = m_options.number_of_neighbors();
@@ -382,6 +386,12 @@ public:
     m_stats.pairs_rejected_ball = m_shift.rejected_ball;
     m_stats.pairs_rejected_skewed = m_shift.rejected_skewed;
     m_stats.pairs_rejected_outside = m_shift.rejected_outside;
+    m_surface_fallback = m_shift.centroids.empty() && m_stats.thin_part_warning;
+    if(m_surface_fallback)
+      m_shift = Point_set_skeletonization::internal::ball_mean_centroids<ConcurrencyTag>(
+        *m_search, m_positions, m_features.indices, normals, curvatures,
+        surface_fallback_radius_factor * m_stats.average_spacing, m_traits);
+    m_stats.surface_fallback = m_surface_fallback;
     m_stats.centroids = m_shift.centroids.size();
     if(m_shift.centroids.empty())
       throw Point_set_skeletonization::Invalid_input(Point_set_skeletonization::Invalid_input::No_skeleton,
@@ -455,7 +465,7 @@ public:
     m_graph_vertex_of_skeletal_point.assign(m_skeletal_points.size(), Point_set_skeletonization::internal::no_index);
     for(std::size_t s = 0; s < m_skeletal_points.size(); ++s)
     {
-      if(!point_is_inside(m_skeletal_points[s].position)) continue;
+      if(!m_surface_fallback && !point_is_inside(m_skeletal_points[s].position)) continue;
       m_graph_vertex_of_skeletal_point[s] = inside.size();
       inside.push_back(m_skeletal_points[s]);
     }
@@ -475,8 +485,11 @@ public:
       objects.insert(vertex_object[v]);
     }
     m_stats.objects = objects.size();
+    // Without opposite sides the orientation says nothing of inside: every edge counts as
+    // through the air, so that the edges still link vertices of one object only.
     Point_set_skeletonization::internal::connect_skeletal_points(
-      m_graph, [this](const Vec3& a, const Vec3& b) { return segment_is_inside(a, b); }, vertex_object);
+      m_graph, [this](const Vec3& a, const Vec3& b) { return !m_surface_fallback && segment_is_inside(a, b); },
+      vertex_object);
     end_stage(Stage_graph, 0.88);
   }
 
@@ -490,7 +503,7 @@ public:
       m_graph, m_options.pruning_threshold(), m_options.pruning_rule(), m_options.prune_needs_junction());
     m_stats.merged_junctions = Point_set_skeletonization::internal::merge_junctions(m_graph);
     m_stats.loops_added = 0;
-    if(m_options.close_loops())
+    if(m_options.close_loops() && !m_surface_fallback)  // no inside test to guard a loop
       m_stats.loops_added = Point_set_skeletonization::internal::close_loops(
         m_graph, m_options.number_of_neighbors(), m_options.loop_distance_factor(), m_options.expected_genus(),
         [this](const Vec3& a, const Vec3& b) { return segment_is_inside(a, b); });
@@ -975,6 +988,10 @@ private:
   std::vector<Vec3> m_optimized_normals;
   Point_set_skeletonization::internal::Relevant_point_result m_pairs;
   Point_set_skeletonization::internal::Shifting_result m_shift;
+  bool m_surface_fallback = false;  // no centroid on a thin or open shape: ball means instead
+  // the radius of the fallback's balls, in spacings: wider than a plate that the orientation
+  // cannot resolve (about 3 spacings thick with the default neighbourhood)
+  static constexpr double surface_fallback_radius_factor = 4;
   Point_set_skeletonization::internal::Spectral_clustering_result m_spectral;
   std::vector<Point_set_skeletonization::internal::Skeletal_point> m_skeletal_points;
   std::vector<std::size_t> m_graph_vertex_of_skeletal_point;   // no_index: left out

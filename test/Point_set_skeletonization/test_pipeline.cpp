@@ -3,6 +3,7 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Point_set_3.h>
+#include <CGAL/Point_set_3/IO.h>
 #include <CGAL/Side_of_triangle_mesh.h>
 #include <CGAL/Hybrid_feature_point_skeletonization.h>
 #include <CGAL/extract_hybrid_feature_point_skeleton.h>
@@ -291,6 +292,54 @@ TEST_CASE("Several objects: a hand beside a torus, each with its own skeleton", 
   CHECK(torus_topology.components == 1);
   CHECK(torus_topology.cycles == 1);
   check_skeleton_invariants(run.skeleton, run.points.size(), 2);
+}
+
+TEST_CASE("A thin plate: the thin-part warning and a connected skeleton inside the plate", "[skeleton][thin]")
+{
+  // 8 x 8 x 0.3 at 15 000 points: the plate is about 3 spacings thick, thinner than the reach
+  // of the MST orientation, so both faces get normals of one sign and no chord crosses it
+  const double a = 8, c = 0.3;
+  const Run run(to_points(box_surface(15000, a, a, c).points));
+  const PSS::Statistics& st = run.skeletonization->statistics();
+  CHECK(st.thin_part_warning);
+  CHECK(st.surface_fallback);
+  check_skeleton_invariants(run.skeleton, run.points.size(), 1);
+  // off both faces, near the mid-surface on the whole, and spanning the plate
+  double lo[2] = {a, a}, hi[2] = {0, 0}, largest_offset = 0, mean_offset = 0;
+  for(auto v : CGAL::make_range(boost::vertices(run.skeleton)))
+  {
+    const K::Point_3& p = run.skeleton[v].point;
+    const double offset = std::abs(p.z() - 0.5 * c);
+    largest_offset = (std::max)(largest_offset, offset);
+    mean_offset += offset / double(boost::num_vertices(run.skeleton));
+    for(int k = 0; k < 2; ++k) { lo[k] = (std::min)(lo[k], p[k]); hi[k] = (std::max)(hi[k], p[k]); }
+  }
+  CHECK(largest_offset <= 0.4 * c);
+  CHECK(mean_offset <= 0.1 * c);
+  for(int k = 0; k < 2; ++k) CHECK(hi[k] - lo[k] >= 0.8 * a);
+}
+
+TEST_CASE("A single-view scan (hippo1.ply): the thin-part warning and one tree per object", "[skeleton][thin][real]")
+{
+  // a scanned hippo seen from one side: a height field in five pieces (the legs are cut off
+  // by occlusion), no opposite side anywhere
+  CGAL::Point_set_3<K::Point_3> input;
+  REQUIRE(CGAL::IO::read_point_set(test_support::data_file("hippo1.ply"), input));
+  Points points(input.points().begin(), input.points().end());
+  const Run run(points);
+  const PSS::Statistics& st = run.skeletonization->statistics();
+  CHECK(st.thin_part_warning);
+  CHECK(st.surface_fallback);
+  CHECK(st.objects == run.topology.components);
+  CHECK(run.topology.cycles == 0);
+  check_skeleton_invariants(run.skeleton, run.points.size(), st.objects);
+}
+
+TEST_CASE("A closed tube has no thin-part warning", "[skeleton][thin]")
+{
+  const Run run(to_points(capped_cylinder(10000, 1, 8).points));
+  CHECK_FALSE(run.skeletonization->statistics().thin_part_warning);
+  CHECK_FALSE(run.skeletonization->statistics().surface_fallback);
 }
 
 TEST_CASE("A missing patch inside one object leaves it one object", "[skeleton][objects]")

@@ -56,7 +56,14 @@ struct Statistics
   std::size_t pairs_rejected_outside = 0; ///< centroids outside the shape (chords through the air between parts)
   std::size_t pairs_rejected_ball = 0;   ///< centroids too close to the surface
   std::size_t thin_pairs = 0;            ///< pairs shorter than 3 h: chords across a thin or flat part
-  bool thin_part_warning = false;        ///< thin pairs exceed 20% of the pairs: the shape has thin or flat parts
+  /// thin pairs exceed 20% of the pairs, or more than half of the feature points find no
+  /// opposite side: the shape has thin or flat parts (or is an open, single-view scan), where
+  /// the skeleton is unreliable
+  bool thin_part_warning = false;
+  /// no cross-section centroid on a shape with the thin-part warning: the skeleton was built
+  /// from the means of the points within 4 spacings of each feature point instead, a connected
+  /// graph over the extent of the thin part rather than a curve skeleton
+  bool surface_fallback = false;
   std::size_t centroids = 0;             ///< cross-section centroids
   /// @}
 

@@ -82,6 +82,29 @@ inline Sample capped_cylinder(std::size_t n, double r, double length, unsigned s
   return s;
 }
 
+// Surface of the box [0, a] x [0, b] x [0, c], uniform by area.
+inline Sample box_surface(std::size_t n, double a, double b, double c, unsigned seed = 8)
+{
+  CGAL::Random rng(seed);
+  Sample s;
+  const double extent[3] = {a, b, c};
+  const double area[3] = {b * c, a * c, a * b};  // of the two faces normal to x, y, z
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    double u = rng.get_double(0, 2 * (area[0] + area[1] + area[2]));
+    int axis = 0;
+    while(axis < 2 && u >= 2 * area[axis]) u -= 2 * area[axis++];
+    const bool high = u >= area[axis];
+    V p, nrm = V::Zero();
+    for(int k = 0; k < 3; ++k) p[k] = rng.get_double(0, extent[k]);
+    p[axis] = high ? extent[axis] : 0;
+    nrm[axis] = high ? 1 : -1;
+    s.points.push_back(p);
+    s.normals.push_back(nrm);
+  }
+  return s;
+}
+
 // Elliptic cylinder with flat caps (semi-axes a, b), z in [0, length]; rejection sampling
 // on the perimeter keeps it uniform by area.
 inline Sample elliptic_cylinder(std::size_t n, double a, double b, double length, unsigned seed = 3)

@@ -128,6 +128,49 @@ Shifting_result shift_feature_points(const Neighbor_search<GT>& search,
   return result;
 }
 
+// The fallback of a shape without opposite sides at the sampling scale: a plate thinner than
+// the reach of the normal orientation (both sheets get normals of one sign), a single-view
+// scan, an open sheet. No chord crosses such a part, so there is no cross-section centroid;
+// the mean of the points within `radius` of each seed, shifted a few times, stands in for it
+// (near the mid-surface of a plate thinner than `radius`), with the local radius radius / 2.
+// The result spans the part's extent instead of following its cross-sections: the caller
+// flags it.
+template <class ConcurrencyTag, class GT>
+Shifting_result ball_mean_centroids(const Neighbor_search<GT>& search,
+                                    const std::vector<Vec3>& positions,
+                                    const std::vector<std::size_t>& seeds,
+                                    const std::vector<Vec3>& normals,
+                                    const std::vector<double>& curvatures,
+                                    double radius,
+                                    const GT& traits)
+{
+  Shifting_result result;
+  result.centroids.resize(seeds.size());
+  parallel_for<ConcurrencyTag>(seeds.size(), [&](std::size_t s)
+  {
+    // A ball about a surface point holds more of its own side than of the other: a few
+    // mean-shift steps (each ball about the last mean) make the two sides balance.
+    std::vector<std::size_t> ball;
+    Vec3 centre = positions[seeds[s]];
+    for(int step = 0; step < 4; ++step)
+    {
+      search.within_radius(to_point(traits, centre), radius, ball);
+      if(ball.empty()) break;
+      Vec3 mean = Vec3::Zero();
+      for(std::size_t q : ball) mean += positions[q];
+      centre = mean / double(ball.size());
+    }
+    Centroid& c = result.centroids[s];
+    c.position = centre;
+    c.feature = c.relevant = seeds[s];
+    c.normal = normals[s];
+    c.curvature = curvatures[s];
+    c.step = 0.5 * radius;  // the half-thickness of a part that the ball spans, at most
+  });
+  for(std::size_t s = 0; s < seeds.size(); ++s) result.pair_of_centroid.push_back(s);
+  return result;
+}
+
 } // namespace internal
 } // namespace Point_set_skeletonization
 } // namespace CGAL
