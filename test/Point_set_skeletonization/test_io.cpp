@@ -6,11 +6,13 @@
 //
 // Author(s) : Point_set_skeletonization developers
 
-// Tests of the skeleton writers: each format is written to a string and parsed back.
+// Tests of the skeleton writers: each format is written to a string and parsed back; and of
+// the point file reader (read_point_set.h), on the malformed PLY headers of issue #8.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/property_map.h>
+#include <CGAL/Point_set_skeletonization/IO/read_point_set.h>
 #include <CGAL/Point_set_skeletonization/IO/write_skeleton.h>
 
 #include <catch2/catch.hpp>
@@ -18,6 +20,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -682,4 +686,324 @@ TEST_CASE("write_file_atomically fails cleanly when the folder does not exist", 
   CHECK_FALSE(PSS::IO::write_file_atomically(path.string(), [&](std::ostream&) { called = true; return true; }));
   CHECK_FALSE(called);
   CHECK(folder.file_names().empty());
+}
+
+// ---------------------------------------------------------------- reading point files
+
+namespace {
+
+typedef CGAL::Point_set_3<Epick::Point_3, Epick::Vector_3> Point_set;
+
+const std::string xyz_float = "property float x\nproperty float y\nproperty float z\n";
+
+std::string ascii_PLY(const std::string& declarations, const std::string& data = "")
+{
+  return "ply\nformat ascii 1.0\n" + declarations + "end_header\n" + data;
+}
+
+// The error of check_PLY_header() on `text`, empty if the header is accepted; the stream must
+// be back at its start, in a good state.
+std::string PLY_error(const std::string& text)
+{
+  std::istringstream in(text, std::ios::in | std::ios::binary);
+  std::string error = "not set";
+  const bool ok = PSS::IO::check_PLY_header(in, error);
+  CHECK(ok == error.empty());
+  CHECK(in.good());
+  CHECK(in.tellg() == std::streampos(0));
+  return error;
+}
+
+std::string OFF_error(const std::string& text)
+{
+  std::istringstream in(text);
+  std::string error = "not set";
+  const bool ok = PSS::IO::check_OFF_header(in, error);
+  CHECK(ok == error.empty());
+  CHECK(in.tellg() == std::streampos(0));
+  return error;
+}
+
+// Writes `text` to NAME in `folder` and reads it with read_point_set(): the error, empty on
+// success, and the points in `points`.
+std::string read_error(const Temporary_folder& folder, const std::string& name, const std::string& text,
+                       Point_set& points)
+{
+  const fs::path path = folder.path / name;
+  {
+    std::ofstream out(path, std::ios::binary);
+    out << text;
+  }
+  std::string error = "not set";
+  const bool ok = PSS::IO::read_point_set(path.string(), points, error);
+  CHECK(ok == error.empty());
+  return error;
+}
+
+// The bytes of `value`, in little-endian order or, with `big`, in big-endian order.
+template <class T>
+std::string bytes_of(T value, bool big = false)
+{
+  std::string bytes(sizeof(T), '\0');
+  std::memcpy(&bytes[0], &value, sizeof(T));
+  const std::uint16_t one = 1;
+  const bool host_little = *reinterpret_cast<const unsigned char*>(&one) == 1;
+  if(host_little == big) std::reverse(bytes.begin(), bytes.end());
+  return bytes;
+}
+
+// n points of a helix, as binary PLY vertices of float x, y, z (and float nx, ny, nz)
+std::string binary_vertices(std::size_t n, bool normals, bool big = false)
+{
+  std::string data;
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    const float t = 0.1f * float(i);
+    for(float v : { std::cos(t), std::sin(t), 0.05f * t })
+      data += bytes_of(v, big);
+    if(normals)
+      for(float v : { std::cos(t), std::sin(t), 0.f })
+        data += bytes_of(v, big);
+  }
+  return data;
+}
+
+} // namespace
+
+TEST_CASE("check_PLY_header: the ply and format lines and end_header", "[io][read]")
+{
+  CHECK_THAT(PLY_error("PLY\nformat ascii 1.0\nend_header\n"), Catch::Contains("not a PLY file"));
+  CHECK_THAT(PLY_error(""), Catch::Contains("not a PLY file"));
+  CHECK_THAT(PLY_error("ply\nformat text 1.0\nelement vertex 0\n" + xyz_float + "end_header\n"),
+             Catch::Contains("format"));
+  CHECK_THAT(PLY_error("ply\nformat ascii\nelement vertex 0\n" + xyz_float + "end_header\n"),
+             Catch::Contains("format"));
+  CHECK_THAT(PLY_error("ply\nformat ascii 1.0\nelement vertex 1\n" + xyz_float + "1 2 3\n"),
+             Catch::Contains("no end_header"));
+  // the three formats, comments, obj_info and Windows line ends
+  CHECK(PLY_error(ascii_PLY("comment made by hand\nobj_info test\nelement vertex 1\n" + xyz_float, "1 2 3\n")).empty());
+  CHECK(PLY_error("ply\r\nformat ascii 1.0\r\nelement vertex 1\r\nproperty float x\r\nproperty float y\r\n"
+                  "property float z\r\nend_header\r\n1 2 3\r\n").empty());
+  for(const std::string format : { "binary_little_endian", "binary_big_endian" })
+    CHECK(PLY_error("ply\nformat " + format + " 1.0\nelement vertex 2\n" + xyz_float + "end_header\n" +
+                    binary_vertices(2, false)).empty());
+}
+
+TEST_CASE("check_PLY_header: a property before any element", "[io][read]")
+{
+  CHECK_THAT(PLY_error(ascii_PLY("property float x\nelement vertex 1\nproperty float y\nproperty float z\n", "1 2 3\n")),
+             Catch::Contains("property before any element"));
+  CHECK_THAT(PLY_error(ascii_PLY("comment no element yet\nproperty list uchar int vertex_indices\n")),
+             Catch::Contains("property before any element"));
+}
+
+TEST_CASE("check_PLY_header: a vertex element with x, y and z", "[io][read]")
+{
+  CHECK_THAT(PLY_error(ascii_PLY("element face 1\nproperty list uchar int vertex_indices\n", "3 0 1 2\n")),
+             Catch::Contains("no vertex element"));
+  CHECK_THAT(PLY_error(ascii_PLY("element vertex 2\nproperty float a\nproperty float b\nproperty float c\n", "1 2 3\n4 5 6\n")),
+             Catch::Contains("no x, y, z properties in the vertex element"));
+  CHECK_THAT(PLY_error(ascii_PLY("element vertex 2\nproperty float x\nproperty float y\n", "1 2\n4 5\n")),
+             Catch::Contains("no x, y, z properties in the vertex element") && Catch::Contains("missing: z"));
+  // x, y, z in another element do not count
+  CHECK_THAT(PLY_error(ascii_PLY("element vertex 1\nproperty float a\nelement point 1\n" + xyz_float, "1\n1 2 3\n")),
+             Catch::Contains("no x, y, z"));
+  CHECK_THAT(PLY_error(ascii_PLY("element vertex 1\n" + xyz_float + "element vertices 1\n" + xyz_float, "1 2 3\n1 2 3\n")),
+             Catch::Contains("more than one vertex element"));
+  CHECK_THAT(PLY_error(ascii_PLY("element vertex 1\n" + xyz_float + "property double q\nproperty float q\n", "1 2 3 4 5\n")),
+             Catch::Contains("property 'q' twice in the vertex element"));
+  // the element "vertices" is a vertex element too
+  CHECK(PLY_error(ascii_PLY("element vertices 1\n" + xyz_float, "1 2 3\n")).empty());
+}
+
+TEST_CASE("check_PLY_header: x, y, z (and nx, ny, nz) of one type, float or double", "[io][read]")
+{
+  const std::string mixed[] = { "property float x\nproperty double y\nproperty float z\n",
+                                "property uint8 x\nproperty float y\nproperty float z\n",
+                                "property double x\nproperty double y\nproperty float z\n" };
+  for(const std::string& declarations : mixed)
+    CHECK_THAT(PLY_error(ascii_PLY("element vertex 1\n" + declarations, "1 2 3\n")),
+               Catch::Contains("x, y, z of different types (CGAL's reader cannot read them)"));
+  CHECK_THAT(PLY_error(ascii_PLY("element vertex 1\nproperty int x\nproperty int y\nproperty int z\n", "1 2 3\n")),
+             Catch::Contains("x, y, z of type int"));
+  CHECK_THAT(PLY_error(ascii_PLY("element vertex 1\nproperty list uchar float x\nproperty list uchar float y\n"
+                                 "property list uchar float z\n", "1 1 1 2 1 3\n")),
+             Catch::Contains("x, y, z of type list"));
+  CHECK_THAT(PLY_error(ascii_PLY("element vertex 1\n" + xyz_float + "property float nx\nproperty double ny\nproperty float nz\n",
+                                 "1 2 3 0 0 1\n")),
+             Catch::Contains("nx, ny, nz of different types"));
+  CHECK_THAT(PLY_error(ascii_PLY("element vertex 1\n" + xyz_float + "property double nx\nproperty double ny\nproperty double nz\n",
+                                 "1 2 3 0 0 1\n")),
+             Catch::Contains("nx, ny, nz of type double with x, y, z of type float"));
+  CHECK_THAT(PLY_error(ascii_PLY("element vertex 1\n" + xyz_float + "property char nx\nproperty char ny\nproperty char nz\n",
+                                 "1 2 3 0 0 1\n")),
+             Catch::Contains("nx, ny, nz of type char"));
+  // accepted: float32 is float, double coordinates with float normals, an incomplete normal
+  CHECK(PLY_error(ascii_PLY("element vertex 1\nproperty float x\nproperty float32 y\nproperty float z\n", "1 2 3\n")).empty());
+  CHECK(PLY_error(ascii_PLY("element vertex 1\nproperty float64 x\nproperty double y\nproperty double z\n"
+                            "property float nx\nproperty float ny\nproperty float nz\n", "1 2 3 0 0 1\n")).empty());
+  CHECK(PLY_error(ascii_PLY("element vertex 1\n" + xyz_float + "property double nx\nproperty int ny\n", "1 2 3 0 1\n")).empty());
+  // types that CGAL's reader does not know
+  CHECK_THAT(PLY_error(ascii_PLY("element vertex 1\n" + xyz_float + "property int64 t\n", "1 2 3 4\n")),
+             Catch::Contains("unknown property type 'int64'"));
+  CHECK_THAT(PLY_error(ascii_PLY("element vertex 1\n" + xyz_float + "element face 1\nproperty list float int vertex_indices\n",
+                                 "1 2 3\n3 0 0 0\n")),
+             Catch::Contains("unknown type of list length 'float'"));
+}
+
+TEST_CASE("check_PLY_header: element counts are plain non-negative integers", "[io][read]")
+{
+  for(const std::string count : { "-1", "+3", "12abc", "1e3", "0x10", "" })
+    CHECK_THAT(PLY_error(ascii_PLY("element vertex " + count + "\n" + xyz_float, "1 2 3\n")),
+               Catch::Contains("not a non-negative integer"));
+  CHECK_THAT(PLY_error(ascii_PLY("element vertex 1\n" + xyz_float + "element face -5\nproperty list uchar int vertex_indices\n",
+                                 "1 2 3\n")),
+             Catch::Contains("not a non-negative integer"));
+  CHECK(PLY_error(ascii_PLY("element vertex 0\n" + xyz_float)).empty());
+}
+
+TEST_CASE("check_PLY_header: the vertex count must fit in the bytes after the header", "[io][read]")
+{
+  // ASCII: at least a digit and a separator per value (the last one needs no separator)
+  CHECK_THAT(PLY_error(ascii_PLY("element vertex 4000000000\n" + xyz_float, "1 2 3\n")),
+             Catch::Contains("the header announces 4000000000 vertices but the file holds at most 1"));
+  CHECK_THAT(PLY_error(ascii_PLY("element vertex 99999999999999999999999999\n" + xyz_float, "1 2 3\n")),
+             Catch::Contains("vertices but the file holds at most 1"));
+  CHECK_THAT(PLY_error(ascii_PLY("element vertex 3\n" + xyz_float, "1 2 3\n4 5 6\n7 8")),
+             Catch::Contains("announces 3 vertices"));
+  CHECK(PLY_error(ascii_PLY("element vertex 3\n" + xyz_float, "1 2 3\n4 5 6\n7 8 9")).empty());
+  // binary: 12 bytes per vertex of 3 floats, a list counting its length only
+  const std::string header = "ply\nformat binary_little_endian 1.0\nelement vertex ";
+  CHECK(PLY_error(header + "10\n" + xyz_float + "end_header\n" + binary_vertices(10, false)).empty());
+  CHECK_THAT(PLY_error(header + "11\n" + xyz_float + "end_header\n" + binary_vertices(10, false)),
+             Catch::Contains("the header announces 11 vertices but the file holds at most 10"));
+  CHECK_THAT(PLY_error(header + "4000000000\n" + xyz_float + "end_header\n" + binary_vertices(10, false)),
+             Catch::Contains("the header announces 4000000000 vertices"));
+  CHECK_THAT(PLY_error(header + "10\n" + xyz_float + "property list uchar int indices\nend_header\n" + binary_vertices(10, false)),
+             Catch::Contains("the header announces 10 vertices but the file holds at most 9"));
+  // another element's count too
+  CHECK_THAT(PLY_error(ascii_PLY("element vertex 1\n" + xyz_float + "element face 1000\nproperty list uchar int vertex_indices\n",
+                                 "1 2 3\n3 0 0 0\n")),
+             Catch::Contains("announces 1000 items of element 'face'"));
+}
+
+TEST_CASE("check_PLY_header: the length of each list must fit in the file", "[io][read]")
+{
+  const std::string faces = "element face 2\nproperty list uchar int vertex_indices\n";
+  const std::string vertices = "element vertex 3\n" + xyz_float;
+  CHECK(PLY_error(ascii_PLY(vertices + faces, "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 2 1 0\n")).empty());
+  CHECK_THAT(PLY_error(ascii_PLY(vertices + "element face 1\nproperty list uint int vertex_indices\n",
+                                 "0 0 0\n1 0 0\n0 1 0\n4000000000 0 1 2\n")),
+             Catch::Contains("a list 'vertex_indices' of element 'face' announces 4000000000 values"));
+  // CGAL converts a negative length to std::size_t
+  CHECK_THAT(PLY_error(ascii_PLY(vertices + "element face 1\nproperty list int int vertex_indices\n",
+                                 "0 0 0\n1 0 0\n0 1 0\n-1 0 1 2\n")),
+             Catch::Contains("announces 18446744073709551615 values"));
+  for(const bool big : { false, true })
+  {
+    const std::string header = std::string("ply\nformat binary_") + (big ? "big" : "little") + "_endian 1.0\n" + vertices +
+                               "element face 2\nproperty list uint int vertex_indices\nend_header\n" + binary_vertices(3, false, big);
+    std::string face = bytes_of(std::uint32_t(3), big);
+    for(std::int32_t i : { 0, 1, 2 }) face += bytes_of(i, big);
+    CHECK(PLY_error(header + face + face).empty());
+    CHECK_THAT(PLY_error(header + face + bytes_of(std::uint32_t(0xFFFFFFF0u), big) + face.substr(4)),
+               Catch::Contains("announces 4294967280 values"));
+  }
+}
+
+TEST_CASE("check_OFF_header: the vertex count must fit in the file", "[io][read]")
+{
+  CHECK(OFF_error("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n").empty());
+  CHECK(OFF_error("# comment\nNOFF\n# more\n1 0 0\n0 0 0 0 0 1\n").empty());
+  CHECK_THAT(OFF_error("OFF\n4000000000 0 0\n1 2 3\n"),
+             Catch::Contains("the header announces 4000000000 vertices but the file holds at most 4"));
+  CHECK_THAT(OFF_error("NOFF\n1000 0 0\n1 2 3 0 0 1\n"), Catch::Contains("announces 1000 vertices"));
+  // left to CGAL's reader: other signatures and counts that are not plain integers
+  CHECK(OFF_error("COFF\n4000000000 0 0\n").empty());
+  CHECK(OFF_error("OFF\n-5 0 0\n1 2 3\n").empty());
+}
+
+TEST_CASE("read_point_set reads good PLY, OFF and XYZ files", "[io][read]")
+{
+  Temporary_folder folder;
+  {
+    Point_set points;
+    CHECK(read_error(folder, "ascii.ply", ascii_PLY("comment a\nelement vertex 4\n" + xyz_float + "element face 1\n"
+                                                    "property list uchar int vertex_indices\n",
+                                                    "0 0 0\n1 0 0\n0 1 0\n0 0 1.5\n3 0 1 2\n"), points).empty());
+    CHECK(points.size() == 4);
+    CHECK_FALSE(points.has_normal_map());
+    CHECK(points.point(*(points.begin() + 3)) == Epick::Point_3(0, 0, 1.5));
+  }
+  for(const bool big : { false, true })
+  {
+    Point_set points;
+    const std::string header = std::string("ply\nformat binary_") + (big ? "big" : "little") + "_endian 1.0\nelement vertex 50\n" +
+                               xyz_float + "property float nx\nproperty float ny\nproperty float nz\nend_header\n";
+    CHECK(read_error(folder, "binary.PLY", header + binary_vertices(50, true, big), points).empty());
+    CHECK(points.size() == 50);
+    REQUIRE(points.has_normal_map());
+    const Epick::Point_3 p = points.point(*(points.begin() + 10));
+    CHECK(p.x() == double(std::cos(0.1f * 10.f)));  // as binary_vertices() computes it
+    CHECK(points.normal(*(points.begin() + 10)).z() == 0);
+  }
+  {
+    Point_set points;
+    CHECK(read_error(folder, "normals.ply", ascii_PLY("element vertex 2\nproperty double x\nproperty double y\nproperty double z\n"
+                                                      "property double nx\nproperty double ny\nproperty double nz\n",
+                                                      "1 2 3 0 0 1\n4 5 6 1 0 0\n"), points).empty());
+    CHECK(points.size() == 2);
+    REQUIRE(points.has_normal_map());
+    CHECK(points.normal(*(points.begin() + 1)) == Epick::Vector_3(1, 0, 0));
+  }
+  {
+    Point_set points;
+    CHECK(read_error(folder, "points.off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n", points).empty());
+    CHECK(points.size() == 3);
+    Point_set more;
+    CHECK(read_error(folder, "points.xyz", "0 0 0\n1 0 0\n", more).empty());
+    CHECK(more.size() == 2);
+    Point_set with_normals;
+    CHECK(read_error(folder, "points.pwn", "0 0 0 0 0 1\n1 0 0 0 0 1\n", with_normals).empty());
+    CHECK(with_normals.size() == 2);
+    CHECK(with_normals.has_normal_map());
+  }
+  // the stream version
+  {
+    std::istringstream in(ascii_PLY("element vertex 2\n" + xyz_float, "1 2 3\n4 5 6\n"), std::ios::in | std::ios::binary);
+    Point_set points;
+    std::string error;
+    CHECK(PSS::IO::read_point_set(in, "ply", points, error));
+    CHECK(error.empty());
+    CHECK(points.size() == 2);
+  }
+}
+
+TEST_CASE("read_point_set refuses the PLY headers that crash CGAL 5.5, with a reason", "[io][read]")
+{
+  Temporary_folder folder;
+  const std::pair<std::string, std::string> cases[] = {
+    { ascii_PLY("property float x\nelement vertex 1\nproperty float y\nproperty float z\n", "1 2 3\n"), "property before any element" },
+    { ascii_PLY("element vertex 2\nproperty float x\nproperty double y\nproperty float z\n", "1 2 3\n4 5 6\n"), "x, y, z of different types" },
+    { ascii_PLY("element vertex 2\nproperty float a\nproperty float b\nproperty float c\n", "1 2 3\n4 5 6\n"), "no x, y, z" },
+    { ascii_PLY("element vertex 4000000000\n" + xyz_float, "1 2 3\n"), "announces 4000000000 vertices" },
+    { "OFF\n4000000000 0 0\n1 2 3\n", "announces 4000000000 vertices" },
+    { "solid\n", "not a PLY file" }
+  };
+  int i = 0;
+  for(const auto& c : cases)
+  {
+    Point_set points;
+    const std::string name = "bad" + std::to_string(i++) + (c.first.compare(0, 3, "OFF") == 0 ? ".off" : ".ply");
+    CHECK_THAT(read_error(folder, name, c.first, points), Catch::Contains(c.second));
+    CHECK(points.empty());
+  }
+  Point_set points;
+  CHECK_THAT(read_error(folder, "truncated.ply", ascii_PLY("element vertex 2\n" + xyz_float, "1 2 3\n4 5 x\n"), points),
+             Catch::Contains("CGAL's PLY reader failed"));
+  CHECK_THAT(read_error(folder, "points.abc", "1 2 3\n", points), Catch::Contains("unknown extension"));
+  CHECK_THAT(read_error(folder, "no_extension", "1 2 3\n", points), Catch::Contains("unknown extension"));
+  std::string error;
+  CHECK_FALSE(PSS::IO::read_point_set((folder.path / "missing.ply").string(), points, error));
+  CHECK_THAT(error, Catch::Contains("cannot open"));
 }
