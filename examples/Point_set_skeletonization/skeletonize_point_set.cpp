@@ -6,6 +6,7 @@
 #include <CGAL/Point_set_3.h>
 #include <CGAL/Point_set_3/IO.h>
 #include <CGAL/Hybrid_feature_point_skeletonization.h>
+#include <CGAL/Point_set_skeletonization/IO/read_point_set.h>
 #include <CGAL/Point_set_skeletonization/IO/write_skeleton.h>
 
 #include <boost/program_options.hpp>
@@ -320,12 +321,11 @@ int main(int argc, char** argv)
     std::ifstream probe(input, std::ios::binary);
     if(!probe) { std::cerr << "error: cannot open '" << input << "'" << std::endl; return EXIT_FAILURE; }
   }
-  bool read_ok = false;
-  try { read_ok = CGAL::IO::read_point_set(input, points); }
-  catch(const std::exception& e) { std::cerr << "error: cannot read '" << input << "': " << e.what() << std::endl; return EXIT_FAILURE; }
-  if(!read_ok)
+  // not CGAL::IO::read_point_set(): CGAL 5.5's PLY reader crashes on some malformed headers
+  std::string read_error;
+  if(!PSS::IO::read_point_set(input, points, read_error))
   {
-    std::cerr << "error: cannot read '" << input << "' (a PLY, XYZ, OFF or PWN point cloud is expected)" << std::endl;
+    std::cerr << "error: cannot read '" << input << "': " << read_error << std::endl;
     return EXIT_FAILURE;
   }
   if(points.has_garbage()) points.collect_garbage();
@@ -363,8 +363,13 @@ int main(int argc, char** argv)
   const PSS::Statistics& st = skeletonization.statistics();
   print_statistics(st);
   if(st.thin_part_warning)
-    std::cerr << "warning: " << st.thin_pairs << " pairs are shorter than 3 point spacings: the shape has thin or flat parts, "
-                 "where the skeleton is unreliable" << std::endl;
+    std::cerr << "warning: the shape has thin or flat parts, or is an open scan (" << st.thin_pairs
+              << " pairs shorter than 3 point spacings, " << st.pairs_without_relevant_point << " of "
+              << st.feature_points << " feature points without an opposite side): the skeleton is unreliable there"
+              << std::endl;
+  if(st.surface_fallback)
+    std::cerr << "warning: no cross-section centroid: the skeleton joins the means of the points around the feature "
+                 "points, it spans the thin part rather than following its cross-sections" << std::endl;
 
   bool ok = write_output(vm["output"].as<std::string>(), [&](std::ostream& os) { return PSS::IO::write_PLY(os, skeleton); });
   if(vm.count("polylines"))

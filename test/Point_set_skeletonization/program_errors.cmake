@@ -136,8 +136,19 @@ file(WRITE "${WORK_DIR}/zero_normals.ply" "${zero_normals}")
 expect_failure(unknown_extension "cannot read" "${WORK_DIR}/unknown_extension.abc")
 expect_failure(no_extension "cannot read" "${WORK_DIR}/no_extension")
 expect_failure(xyz_named_off "cannot read" "${WORK_DIR}/xyz_named.off")
-# CGAL reads a PLY vertex without x, y, z as the origin: the library then sees one distinct point
-expect_failure(no_xyz "too few distinct points|no x|coordinates" "${WORK_DIR}/no_xyz.ply")
+# PLY headers that CGAL 5.5's reader crashes on (a property before any element, coordinates of
+# different types), reserves billions of vertices for, or reads as points at the origin (no x,
+# y, z): IO/read_point_set.h refuses them with the reason (issue #8)
+file(WRITE "${WORK_DIR}/property_before_element.ply"
+     "ply\nformat ascii 1.0\nproperty float x\nelement vertex 1\nproperty float y\nproperty float z\nend_header\n1 2 3\n")
+file(WRITE "${WORK_DIR}/mixed_types.ply"
+     "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty double y\nproperty float z\nend_header\n1 2 3\n4 5 6\n")
+file(WRITE "${WORK_DIR}/huge_count.ply"
+     "ply\nformat ascii 1.0\nelement vertex 4000000000\nproperty float x\nproperty float y\nproperty float z\nend_header\n1 2 3\n")
+expect_failure(property_before_element "cannot read '[^']*': property before any element" "${WORK_DIR}/property_before_element.ply")
+expect_failure(mixed_types "cannot read '[^']*': x, y, z of different types" "${WORK_DIR}/mixed_types.ply")
+expect_failure(no_xyz "cannot read '[^']*': no x, y, z properties in the vertex element" "${WORK_DIR}/no_xyz.ply")
+expect_failure(huge_count "cannot read '[^']*': the header announces 4000000000 vertices but the file holds at most 1" "${WORK_DIR}/huge_count.ply")
 expect_failure(one "too few points: 1 " "${WORK_DIR}/one.xyz")
 expect_failure(ten "too few points: 10 " "${WORK_DIR}/ten.xyz")
 expect_failure(identical "too few distinct points: 1 " "${WORK_DIR}/identical.xyz")
