@@ -452,13 +452,12 @@ TEST_CASE("Two skeletonizations in two threads at once equal the runs one after 
 
 // ---- paper mode -----------------------------------------------------------------------------
 
-// Known library bug 1 (issue #8): with Relevant_point_rule::Paper_nearest no feature point is
-// "on ray", and compute_relevant_points() builds internal::Neighbor_search on the empty vector
-// of on-ray points: CGAL::make_property_map(points) takes &points[0] (a null reference, reported
-// by UBSan) and Kd_tree::build() fails CGAL_assertion(!pts.empty()) when CGAL's assertions are on
-// (a Debug build), or reads *pts.begin() (a null read at -O1 with CGAL_NO_ASSERTIONS). Release
-// builds happen to survive. scripts/run_sanitizer_tests.sh leaves this test out until it is fixed.
-TEST_CASE("Paper mode gives a valid skeleton (known bug 1)", "[robustness][paper][!mayfail]")
+// Regression test of library bug 1 (issue #8, fixed): with Relevant_point_rule::Paper_nearest no
+// feature point is "on ray", and compute_relevant_points() built internal::Neighbor_search on the
+// empty vector of on-ray points: a null reference (&points[0], reported by UBSan) and
+// CGAL_assertion(!pts.empty()) of Kd_tree::build() failing in a Debug build. It now builds no
+// search tree on no point; the sanitizer run (scripts/run_sanitizer_tests.sh) runs this test.
+TEST_CASE("Paper mode gives a valid skeleton (bug 1)", "[robustness][paper]")
 {
   const Points points = human_points();
   Parallel_skeletonization sk(points);
@@ -604,13 +603,14 @@ TEST_CASE("Coordinates around 1e12 and 1e-12: the right topology or Invalid_inpu
   }
 }
 
-// Known library bug 2 (issue #8): copy_and_check_input() sizes the grid that merges duplicates
-// with 1e-9 x (hi - lo).norm(), which squares the extents: it overflows to infinity beyond about
-// 1e154 and underflows to 0 below about 1e-154, and then every point falls in one cell, so that
-// a shape of thousands of distinct points is rejected as "too few distinct points: 1". (The
-// covariance test overflows a little earlier, near 1e153, and calls the shape coplanar.)
-TEST_CASE("Scales 1e150 to 1e200 and 1e-150 to 1e-200: the right topology or the right Invalid_input (known bug 2)",
-          "[robustness][input][!mayfail]")
+// Regression test of library bug 2 (issue #8, fixed): copy_and_check_input() sizes the grid that
+// merges duplicates with 1e-9 x (hi - lo).norm(), which squares the extents: it overflowed to
+// infinity beyond about 1e154 and underflowed to 0 below about 1e-154, and then every point fell
+// in one cell, so that a shape of thousands of distinct points was rejected as "too few distinct
+// points: 1" (and the covariance test, overflowing near 1e153, called the shape coplanar). Extents
+// beyond 1e150 or below 1e-150 are now Invalid_input::Coordinate_range.
+TEST_CASE("Scales 1e150 to 1e200 and 1e-150 to 1e-200: the right topology or the right Invalid_input (bug 2)",
+          "[robustness][input]")
 {
   const Points clean = human_points(5000);
   for(const double scale : {1e150, 1e-150, 1e200, 1e-200})
@@ -631,11 +631,11 @@ TEST_CASE("Scales 1e150 to 1e200 and 1e-150 to 1e-200: the right topology or the
   }
 }
 
-// Known library bug 2, second part: when the range of a coordinate overflows (points at -1e308
-// and 1e308), (x - lo) / cell is inf / inf and the NaN is converted to std::int64_t: undefined
-// behaviour (UBSan: "-nan is outside the range of representable values of type 'long'").
-// scripts/run_sanitizer_tests.sh leaves this test out until it is fixed.
-TEST_CASE("A coordinate range beyond the double range: Invalid_input (known bug 2)", "[robustness][input]")
+// Regression test of library bug 2, second part (fixed): when the range of a coordinate overflows
+// (points at -1e308 and 1e308), (x - lo) / cell was inf / inf and the NaN was converted to
+// std::int64_t: undefined behaviour (UBSan: "-nan is outside the range of representable values of
+// type 'long'"). Now Invalid_input::Coordinate_range, before the grid.
+TEST_CASE("A coordinate range beyond the double range: Invalid_input (bug 2)", "[robustness][input]")
 {
   Points points = human_points(5000);
   points.push_back(Point(1e308, 0, 0));
@@ -707,8 +707,9 @@ TEST_CASE("Input normals of zero length or non-finite mark unused points", "[rob
 
 }
 
-// Known bug 1 (see "Paper mode" above): with one usable normal no feature point is on ray.
-TEST_CASE("One non-zero input normal: Invalid_input or a valid skeleton (known bug 1)", "[robustness][input][normals][!mayfail]")
+// Regression test of bug 1 (see "Paper mode" above): with one usable normal no feature point is
+// on ray.
+TEST_CASE("One non-zero input normal: Invalid_input or a valid skeleton (bug 1)", "[robustness][input][normals]")
 {
   const Ground_truth::Sample<K> sample = Ground_truth::sample_surface(stick_human(), 10000, 21);
   Points_with_normals pn;
