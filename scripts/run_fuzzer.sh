@@ -5,9 +5,9 @@
 #   scripts/run_fuzzer.sh [SECONDS] [extra libFuzzer options]     (default 60 s)
 # New interesting inputs go to build-fuzz/fuzz_corpus; crashes, leaks and hangs (-timeout=20)
 # to build-fuzz/fuzz_artifacts/. libFuzzer runs in fork mode and goes on after a crash; at the
-# end every artifact is replayed, and the script fails unless each is a known library bug
-# (its stack has a signature listed below, see fuzz_skeletonize.cpp). FUZZ_SEED fixes the
-# seed (0: random). Replay one file: build-fuzz/test/Point_set_skeletonization/fuzz/fuzz_skeletonize FILE
+# end every artifact is replayed and shown, and the script fails if there is any (every
+# artifact is a finding: no library bug is known). FUZZ_SEED fixes the seed (0: random).
+# Replay one file: build-fuzz/test/Point_set_skeletonization/fuzz/fuzz_skeletonize FILE
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install_dependencies.sh
@@ -29,22 +29,13 @@ status=0
   -print_final_stats=1 -artifact_prefix="$artifacts/" "$@" \
   "$build/fuzz_corpus" test/Point_set_skeletonization/fuzz/corpus || status=$?
 
-# Known library bugs (issue #8), recognised by their stacks: remove each once it is fixed.
-#   bug 1: internal::Neighbor_search built on an empty vector (Kd_tree::build on no point)
-#   CGAL 5.5's PLY reader: null dynamic_cast for properties of unexpected types (not ours)
-known_bug_1='Neighbor_search<.*>::Neighbor_search|CGAL::IO::internal::PLY_read_typed_number<.*>::buffer'
-known=0
-unknown=0
+findings=0
 for f in "$artifacts"/*; do
   [ -f "$f" ] || continue
+  findings=$((findings + 1))
   replay=$("$fuzzer" "$f" 2>&1 || true)
-  if [[ "$(basename "$f")" == crash-* ]] && grep -q -E "$known_bug_1" <<< "$replay"; then
-    known=$((known + 1))
-  else
-    unknown=$((unknown + 1))
-    echo "fuzz: FINDING $f"
-    grep -E -A12 'ERROR|runtime error|finding' <<< "$replay" | head -n 30 || true
-  fi
+  echo "fuzz: FINDING $f"
+  grep -E -A12 'ERROR|runtime error|finding' <<< "$replay" | head -n 30 || true
 done
-echo "fuzz: libFuzzer exit $status, $known input(s) hitting known bugs, $unknown new finding(s)"
-[ "$unknown" -eq 0 ] && { [ "$status" -eq 0 ] || [ "$known" -gt 0 ]; }
+echo "fuzz: libFuzzer exit $status, $findings finding(s)"
+[ "$findings" -eq 0 ] && [ "$status" -eq 0 ]
