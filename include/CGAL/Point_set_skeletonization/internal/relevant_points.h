@@ -83,6 +83,127 @@ inline bool behind_relevant_facets(const Vec3& u_candidate, const Vec3& u_featur
   return true;
 }
 
+// A nearest-first scan of a Kd-tree restricted to the open orthant behind a feature point
+// (condition (2): c_a . (p - f) < 0 for the relevant facets). Cells that lie wholly in front
+// of a relevant facet are never entered; without that, the scan of a feature on a fat part
+// read every point of its own side within reach, O(n) visits per scan at n points. The
+// queue holds cells and points by distance; at equal distance cells come first and points
+// by index, so that the order does not depend on the tree. `visit(index, squared distance)`
+// returns true to stop the scan.
+template <class Tree>
+class Orthant_scan
+{
+public:
+  Orthant_scan(const std::vector<Vec3>& positions, const Frame_box& frame, std::size_t apex,
+               const Eigen::Vector3i& facets)
+    : m_positions(positions), m_frame(frame), m_facets(facets), m_apex(positions[apex]),
+      m_apex_coordinates(frame.coordinates(positions[apex])), m_tolerance(1e-9 * frame.diagonal())
+  {
+    for(int a = 0; a < 3; ++a)
+      if(facets[a] != 0) m_constraints[m_count++] = double(facets[a]) * frame.axes.col(a);
+  }
+
+  template <class Visitor>
+  void run(const Tree& tree, double max_squared_distance, const Visitor& visit)
+  {
+    if(tree.size() == 0) return;
+    m_queue.clear();
+    Box root;
+    for(int i = 0; i < 3; ++i)
+    {
+      root.lo[i] = tree.bounding_box().min_coord(i);
+      root.hi[i] = tree.bounding_box().max_coord(i);
+    }
+    push_cell(tree.root(), root, max_squared_distance);
+    while(!m_queue.empty())
+    {
+      std::pop_heap(m_queue.begin(), m_queue.end(), Later());
+      const Entry e = m_queue.back();
+      m_queue.pop_back();
+      if(e.node == nullptr)
+      {
+        if(visit(e.point, e.d2)) return;
+        continue;
+      }
+      if(e.node->is_leaf())
+      {
+        const Leaf* leaf = static_cast<const Leaf*>(e.node);
+        for(auto it = leaf->begin(); it != leaf->end(); ++it)
+        {
+          const std::size_t p = *it;
+          const double d2 = (m_positions[p] - m_apex).squaredNorm();
+          if(d2 <= max_squared_distance &&
+             behind_relevant_facets(m_frame.coordinates(m_positions[p]), m_apex_coordinates, m_facets))
+            push(Entry{d2, nullptr, p, e.box});
+        }
+      }
+      else
+      {
+        const Internal* node = static_cast<const Internal*>(e.node);
+        const int cd = node->cutting_dimension();
+        Box lower = e.box, upper = e.box;
+        lower.hi[cd] = upper.lo[cd] = node->cutting_value();
+        push_cell(node->lower(), lower, max_squared_distance);
+        push_cell(node->upper(), upper, max_squared_distance);
+      }
+    }
+  }
+
+private:
+  typedef typename Tree::Node Node;
+  typedef typename Tree::Leaf_node Leaf;
+  typedef typename Tree::Internal_node Internal;
+  struct Box { double lo[3], hi[3]; };
+  struct Entry { double d2; const Node* node; std::size_t point; Box box; };
+  struct Later  // the heap's order: the top is the smallest (d2, cell before point, index)
+  {
+    bool operator()(const Entry& a, const Entry& b) const
+    {
+      if(a.d2 != b.d2) return a.d2 > b.d2;
+      if((a.node == nullptr) != (b.node == nullptr)) return a.node == nullptr;
+      return a.point > b.point;
+    }
+  };
+
+  void push(const Entry& e)
+  {
+    m_queue.push_back(e);
+    std::push_heap(m_queue.begin(), m_queue.end(), Later());
+  }
+
+  void push_cell(const Node* node, const Box& box, double max_squared_distance)
+  {
+    double d2 = 0;
+    for(int i = 0; i < 3; ++i)
+    {
+      const double gap = (std::max)({0., box.lo[i] - m_apex[i], m_apex[i] - box.hi[i]});
+      d2 += gap * gap;
+    }
+    if(d2 > max_squared_distance) return;
+    for(int c = 0; c < m_count; ++c)
+    {
+      // the smallest c . (p - f) over the box: each coordinate at its better end
+      double lowest = 0;
+      for(int i = 0; i < 3; ++i)
+      {
+        const double k = m_constraints[c][i];
+        lowest += k * ((k >= 0 ? box.lo[i] : box.hi[i]) - m_apex[i]);
+      }
+      if(lowest > m_tolerance) return;  // no rounding can put a point of the box behind f
+    }
+    push(Entry{d2, node, 0, box});
+  }
+
+  const std::vector<Vec3>& m_positions;
+  const Frame_box& m_frame;
+  Eigen::Vector3i m_facets;
+  Vec3 m_apex, m_apex_coordinates;
+  double m_tolerance;
+  Vec3 m_constraints[3];
+  int m_count = 0;
+  std::vector<Entry> m_queue;
+};
+
 // The points grouped by the direction of their normal (a cube map of 3 x 3 cells per face),
 // one Kd-tree per group. The paper's nearest admissible point has a normal opposite to the
 // feature's (condition (1)), so a nearest-first scan only needs the groups whose normals can
@@ -94,7 +215,6 @@ class Normal_direction_index
 {
 public:
   typedef typename Neighbor_search<GT>::Tree Tree;
-  typedef typename Neighbor_search<GT>::Incremental_search Incremental_search;
 
   static constexpr int cells = 6;
 
@@ -258,15 +378,15 @@ public:
     const double bound = (std::min)(max_length, m_frame.diagonal());
     double best_d2 = bound * bound;
     std::size_t best = no_index, visits = 0;
+    Orthant_scan<typename Normal_direction_index<GT>::Tree> scan(m_positions, m_frame, f, facets);
     m_by_normal.for_each_candidate_group(nf, m_settings.theta, [&](const typename Normal_direction_index<GT>::Tree& tree)
     {
-      typename Normal_direction_index<GT>::Incremental_search search(tree, m_search.point(f), 0, true, m_search.distance());
-      for(auto it = search.begin(); it != search.end(); ++it)
+      scan.run(tree, best_d2, [&](std::size_t p, double d2)
       {
-        const double d2 = CGAL::to_double(it->second);
-        if(d2 > best_d2 || (d2 == best_d2 && it->first > best) || ++visits > m_settings.max_visits) break;
-        if(admissible(f, it->first, nf, uf, facets)) { best = it->first; best_d2 = d2; break; }
-      }
+        if(d2 > best_d2 || (d2 == best_d2 && p > best) || ++visits > m_settings.max_visits) return true;
+        if(admissible(f, p, nf, uf, facets)) { best = p; best_d2 = d2; return true; }
+        return false;
+      });
     });
     return best;
   }
