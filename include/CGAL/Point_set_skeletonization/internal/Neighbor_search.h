@@ -23,6 +23,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <iterator>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -87,10 +88,18 @@ public:
   }
 
   /// the index of the point nearest to `q`.
+  /// (A depth-first descent without allocation: the hot query of the ray march, the inside
+  /// tests and the correspondence; CGAL's k-search allocates a queue per call. Ties go to
+  /// the smaller index.)
   std::size_t nearest(const Point& q) const
   {
-    K_search search(m_tree, q, 1, FT(0), true, distance());
-    return search.begin()->first;
+    CGAL_precondition(!m_points.empty());
+    const double c[3] = {CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())};
+    double offset[3] = {0, 0, 0};
+    std::size_t best = 0;
+    double best_d2 = (std::numeric_limits<double>::max)();
+    nearest_in(m_tree.root(), c, offset, 0., best, best_d2);
+    return best;
   }
 
   /// every point within distance `r` of `q` (in no particular order).
@@ -108,6 +117,39 @@ public:
   }
 
 private:
+  // `cell_d2`: the squared distance from `q` to the cell of `node`, from the per-axis
+  // offsets of the cuts crossed on the way (Arya and Mount's incremental distance)
+  void nearest_in(typename Tree::Node_const_handle node, const double* q, double* offset, double cell_d2,
+                  std::size_t& best, double& best_d2) const
+  {
+    if(node->is_leaf())
+    {
+      const auto* leaf = static_cast<typename Tree::Leaf_node_const_handle>(node);
+      for(auto it = leaf->begin(); it != leaf->end(); ++it)
+      {
+        const Point& p = m_points[*it];
+        const double dx = CGAL::to_double(p.x()) - q[0], dy = CGAL::to_double(p.y()) - q[1],
+                     dz = CGAL::to_double(p.z()) - q[2];
+        const double d2 = dx * dx + dy * dy + dz * dz;
+        if(d2 < best_d2 || (d2 == best_d2 && *it < best)) { best = *it; best_d2 = d2; }
+      }
+      return;
+    }
+    const auto* inner = static_cast<typename Tree::Internal_node_const_handle>(node);
+    const int cd = inner->cutting_dimension();
+    const double diff = q[cd] - CGAL::to_double(inner->cutting_value());
+    const bool below = diff < 0;
+    nearest_in(below ? inner->lower() : inner->upper(), q, offset, cell_d2, best, best_d2);
+    const double old = offset[cd];
+    const double far_d2 = cell_d2 - old * old + diff * diff;
+    if(far_d2 <= best_d2)  // <=: a point of equal distance and smaller index may lie there
+    {
+      offset[cd] = diff;
+      nearest_in(below ? inner->upper() : inner->lower(), q, offset, far_d2, best, best_d2);
+      offset[cd] = old;
+    }
+  }
+
   const std::vector<Point>& m_points;
   Point_map m_map;
   Tree m_tree;
