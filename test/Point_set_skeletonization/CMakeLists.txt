@@ -4,11 +4,25 @@ include(Catch)
 
 set(PSS_TESTS test_front_stages test_clustering test_skeleton_graph test_io test_pipeline test_quality test_robustness)
 
+# One precompiled header for all of them: parsing the CGAL, Eigen and Catch2 headers takes
+# about 17 s of each translation unit (g++ -O3).
+option(PSS_PRECOMPILED_HEADERS "Build the tests with one shared precompiled header" ON)
 foreach(name ${PSS_TESTS})
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE Point_set_skeletonization Catch2::Catch2WithMain)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
   target_compile_definitions(${name} PRIVATE PSS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  if(PSS_PRECOMPILED_HEADERS)
+    list(GET PSS_TESTS 0 first)
+    if(name STREQUAL first)
+      target_precompile_headers(${name} PRIVATE
+        <CGAL/Exact_predicates_inexact_constructions_kernel.h> <CGAL/Point_set_3.h> <CGAL/Point_set_3/IO.h>
+        <CGAL/Hybrid_feature_point_skeletonization.h> <CGAL/Point_set_skeletonization/IO/write_skeleton.h>
+        <catch2/catch.hpp>)
+    else()
+      target_precompile_headers(${name} REUSE_FROM ${first})
+    endif()
+  endif()
   catch_discover_tests(${name} TEST_PREFIX "${name}: ")
 endforeach()
 # every test executable and the program, without the examples (scripts/run_sanitizer_tests.sh)
