@@ -191,6 +191,8 @@ std::vector<Setting> settings()
   flag("prune-needs-junction", "prune only branches that end at a junction", d.prune_needs_junction(),
        [](PSS::Parameters& p, bool v) { p.prune_needs_junction(v); });
   flag("close-loops", "form loops, Sec. 6.4", d.close_loops(), [](PSS::Parameters& p, bool v) { p.close_loops(v); });
+  flag("surface-fallback", "a thin or open shape without any centroid still gets a skeleton (the means of the points around the feature points)",
+       d.surface_fallback(), [](PSS::Parameters& p, bool v) { p.surface_fallback(v); });
   number("loop-distance-factor", "Sec. 6.4: join endpoints closer than this x the local mean edge length", d.loop_distance_factor(),
          [](PSS::Parameters& p, double v) { p.loop_distance_factor(v); });
   s.push_back({"expected-genus", "genus of the shape if known, -1 if unknown (Sec. 6.4)", std::to_string(d.expected_genus()),

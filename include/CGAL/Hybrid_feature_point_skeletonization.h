@@ -386,7 +386,7 @@ public:
     m_stats.pairs_rejected_ball = m_shift.rejected_ball;
     m_stats.pairs_rejected_skewed = m_shift.rejected_skewed;
     m_stats.pairs_rejected_outside = m_shift.rejected_outside;
-    m_surface_fallback = m_shift.centroids.empty() && m_stats.thin_part_warning;
+    m_surface_fallback = m_options.surface_fallback() && m_shift.centroids.empty() && m_stats.thin_part_warning;
     if(m_surface_fallback)
       m_shift = Point_set_skeletonization::internal::ball_mean_centroids<ConcurrencyTag>(
         *m_search, m_positions, m_features.indices, normals, curvatures,
@@ -631,10 +631,12 @@ public:
   Point_3 centroid(std::size_t c) const
   { return Point_set_skeletonization::internal::to_point(m_traits, Vec3(m_shift.centroids[c].position + m_origin)); }
 
-  /// the local radius of centroid `c`: half the length of its pair
+  /// the local radius of centroid `c`: half the length of its pair (with the surface
+  /// fallback, `Statistics::surface_fallback`: half the radius of the balls, two spacings)
   FT centroid_radius(std::size_t c) const { return m_shift.centroids[c].step; }
 
-  /// the input indices of the feature point and of the relevant point of centroid `c`
+  /// the input indices of the feature point and of the relevant point of centroid `c` (with
+  /// the surface fallback, which has no pairs: the feature point twice)
   std::pair<std::size_t, std::size_t> centroid_pair(std::size_t c) const
   {
     return std::make_pair(m_internal_to_input[m_shift.centroids[c].feature],
@@ -806,6 +808,7 @@ private:
   void reset()
   {
     m_stage = Stage_none;
+    m_surface_fallback = false;
     m_stats = Statistics();
   }
 

@@ -119,6 +119,8 @@ TEST_CASE("Parameters default to the paper's Table 1", "[parameters]")
   CHECK(paper.frame() == PSS::Frame::World_AABB);
   CHECK(paper.relevant_point_rule() == PSS::Relevant_point_rule::Paper_nearest);
   CHECK(paper.number_of_neighbors() == 8);
+  CHECK(p.surface_fallback());
+  CHECK_FALSE(paper.surface_fallback());
 }
 
 TEST_CASE("Sphere: exactly six distance extremes, on the axes", "[features]")

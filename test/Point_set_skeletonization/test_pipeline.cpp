@@ -317,6 +317,24 @@ TEST_CASE("A thin plate: the thin-part warning and a connected skeleton inside t
   CHECK(largest_offset <= 0.4 * c);
   CHECK(mean_offset <= 0.1 * c);
   for(int k = 0; k < 2; ++k) CHECK(hi[k] - lo[k] >= 0.8 * a);
+
+  // without the fallback (and in paper mode), the paper's answer: no skeleton
+  Points points = run.points;
+  Skeletonization plain(points);
+  plain.set_options(PSS::Parameters().surface_fallback(false));
+  Skeleton skeleton;
+  try
+  {
+    plain(skeleton);
+    FAIL("no Invalid_input");
+  }
+  catch(const PSS::Invalid_input& e)
+  {
+    CHECK(e.code() == PSS::Invalid_input::No_skeleton);
+    CHECK(plain.statistics().thin_part_warning);
+    CHECK_FALSE(plain.statistics().surface_fallback);
+  }
+  CHECK(boost::num_vertices(skeleton) == 0);
 }
 
 TEST_CASE("A single-view scan (hippo1.ply): the thin-part warning and one tree per object", "[skeleton][thin][real]")
@@ -330,7 +348,8 @@ TEST_CASE("A single-view scan (hippo1.ply): the thin-part warning and one tree p
   const PSS::Statistics& st = run.skeletonization->statistics();
   CHECK(st.thin_part_warning);
   CHECK(st.surface_fallback);
-  CHECK(st.objects == run.topology.components);
+  CHECK(st.objects == 5);
+  CHECK(run.topology.components == 5);
   CHECK(run.topology.cycles == 0);
   check_skeleton_invariants(run.skeleton, run.points.size(), st.objects);
 }

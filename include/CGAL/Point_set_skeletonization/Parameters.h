@@ -236,7 +236,8 @@ public:
   /// sets `max_chord_angle()` and returns `*this`. \pre `v > 0 && v <= 180`
   Parameters& max_chord_angle(double v) { CGAL_precondition(v > 0 && v <= 180); m_max_chord_angle = v; return *this; }
 
-  /// the largest number of points visited by the relevant point search of one feature point.
+  /// the largest number of points visited by the paper's nearest-point scan of one feature
+  /// point (the points of the orthant behind the feature, condition (2), nearest first).
   /// Not in the paper; it bounds the running time on large, fat parts.
   /// %Default: 50000. Range: positive.
   std::size_t max_relevant_point_visits() const { return m_max_visits; }
@@ -369,6 +370,17 @@ public:
   /// sets `close_loops()` and returns `*this`.
   Parameters& close_loops(bool v) { m_close_loops = v; return *this; }
 
+  /// whether a shape with the thin-part warning and no cross-section centroid at all (a plate
+  /// thinner than the normal orientation's reach, a single-view scan) still gets a skeleton:
+  /// the means of the points around the feature points, joined without inside tests
+  /// (`Statistics::surface_fallback`). It spans the thin part instead of following its
+  /// cross-sections. With `false`, such inputs throw `Invalid_input` (`No_skeleton`), as in
+  /// the paper. Not in the paper.
+  /// %Default: `true` (`false` in `paper_mode()`).
+  bool surface_fallback() const { return m_surface_fallback; }
+  /// sets `surface_fallback()` and returns `*this`.
+  Parameters& surface_fallback(bool v) { m_surface_fallback = v; return *this; }
+
   /// the factor of the loop-forming distance.
   /// Two endpoints are joined when closer than this factor times the local mean edge length, the
   /// "twice the average edge length" of Section 6.4 of the paper.
@@ -414,7 +426,8 @@ public:
      .min_regions_per_pass(0)
      .region_growing_stop(Point_set_skeletonization::Region_growing_stop::Density)
      .pruning_rule(Point_set_skeletonization::Pruning_rule::Paper)
-     .prune_needs_junction(false);
+     .prune_needs_junction(false)
+     .surface_fallback(false);
     return p;
   }
 
@@ -451,6 +464,7 @@ private:
   Point_set_skeletonization::Pruning_rule m_pruning_rule = Point_set_skeletonization::Pruning_rule::Terminal_branches;
   bool m_prune_needs_junction = true;
   bool m_close_loops = true;
+  bool m_surface_fallback = true;
   double m_loop_factor = 2;
   int m_expected_genus = -1;
   std::size_t m_smoothing_passes = 1;
