@@ -98,7 +98,7 @@ public:
     double offset[3] = {0, 0, 0};
     std::size_t best = 0;
     double best_d2 = (std::numeric_limits<double>::max)();
-    nearest_in(m_tree.root(), c, offset, 0., best, best_d2);
+    nearest_in(m_tree.root(), c, offset, best, best_d2);
     return best;
   }
 
@@ -117,9 +117,10 @@ public:
   }
 
 private:
-  // `cell_d2`: the squared distance from `q` to the cell of `node`, from the per-axis
-  // offsets of the cuts crossed on the way (Arya and Mount's incremental distance)
-  void nearest_in(typename Tree::Node_const_handle node, const double* q, double* offset, double cell_d2,
+  // `offset[a]`: the signed distance from `q` to the last cut of axis a crossed on the way to
+  // `node`, so that their squares sum to a lower bound of the distance to any point of it
+  // (Arya and Mount)
+  void nearest_in(typename Tree::Node_const_handle node, const double* q, double* offset,
                   std::size_t& best, double& best_d2) const
   {
     if(node->is_leaf())
@@ -139,15 +140,15 @@ private:
     const int cd = inner->cutting_dimension();
     const double diff = q[cd] - CGAL::to_double(inner->cutting_value());
     const bool below = diff < 0;
-    nearest_in(below ? inner->lower() : inner->upper(), q, offset, cell_d2, best, best_d2);
+    nearest_in(below ? inner->lower() : inner->upper(), q, offset, best, best_d2);
     const double old = offset[cd];
-    const double far_d2 = cell_d2 - old * old + diff * diff;
+    offset[cd] = diff;
+    // summed afresh rather than updated, so that rounding never puts it above the computed
+    // distance of a point of the far cell (ties must reach the comparison below)
+    const double far_d2 = offset[0] * offset[0] + offset[1] * offset[1] + offset[2] * offset[2];
     if(far_d2 <= best_d2)  // <=: a point of equal distance and smaller index may lie there
-    {
-      offset[cd] = diff;
-      nearest_in(below ? inner->upper() : inner->lower(), q, offset, far_d2, best, best_d2);
-      offset[cd] = old;
-    }
+      nearest_in(below ? inner->upper() : inner->lower(), q, offset, best, best_d2);
+    offset[cd] = old;
   }
 
   const std::vector<Point>& m_points;
