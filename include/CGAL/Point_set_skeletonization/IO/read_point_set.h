@@ -53,6 +53,21 @@ private:
   std::istream::pos_type m_position;
 };
 
+// Where a header check starts: the current position of `is`, or -1 with `error` set when the
+// stream cannot be read or cannot be put back (`error` is cleared otherwise).
+inline std::istream::pos_type check_start(std::istream& is, std::string& error)
+{
+  error.clear();
+  if(!is)
+  {
+    error = "cannot read the stream";
+    return std::istream::pos_type(-1);
+  }
+  const std::istream::pos_type start = is.tellg();
+  if(start == std::istream::pos_type(-1)) error = "the stream is not seekable";
+  return start;
+}
+
 // The number of bytes from the current position to the end of a seekable stream, or -1.
 inline long long remaining_bytes(std::istream& is)
 {
@@ -291,18 +306,8 @@ inline std::string to_upper(std::string text)
 /// \returns `true` if the header is acceptable, `false` otherwise.
 inline bool check_PLY_header(std::istream& is, std::string& error)
 {
-  error.clear();
-  if(!is)
-  {
-    error = "cannot read the stream";
-    return false;
-  }
-  const std::istream::pos_type start = is.tellg();
-  if(start == std::istream::pos_type(-1))
-  {
-    error = "the stream is not seekable";
-    return false;
-  }
+  const std::istream::pos_type start = internal::check_start(is, error);
+  if(!error.empty()) return false;
   internal::Stream_position_guard restore(is, start);
 
   std::vector<internal::PLY_element_declaration> elements;
@@ -502,18 +507,8 @@ inline bool check_PLY_header(std::istream& is, std::string& error)
 /// \returns `true` if the header is acceptable, `false` otherwise.
 inline bool check_OFF_header(std::istream& is, std::string& error)
 {
-  error.clear();
-  if(!is)
-  {
-    error = "cannot read the stream";
-    return false;
-  }
-  const std::istream::pos_type start = is.tellg();
-  if(start == std::istream::pos_type(-1))
-  {
-    error = "the stream is not seekable";
-    return false;
-  }
+  const std::istream::pos_type start = internal::check_start(is, error);
+  if(!error.empty()) return false;
   internal::Stream_position_guard restore(is, start);
   const long long size = internal::remaining_bytes(is);
   if(size < 0)
