@@ -949,11 +949,10 @@ private:
     m_spacing.assign(m_points.size(), 0.);
     Point_set_skeletonization::internal::parallel_for<ConcurrencyTag>(m_points.size(), [&](std::size_t i)
     {
-      std::vector<std::size_t> nb;
-      m_search->k_nearest_of(i, m_neighbors.k, nb);
-      std::copy(nb.begin(), nb.end(), m_neighbors.indices.begin() + std::ptrdiff_t(i * m_neighbors.k));
+      std::size_t* row = m_neighbors.indices.data() + i * m_neighbors.k;
+      m_search->k_nearest(m_points[i], m_neighbors.k, row, i);  // k < n: the row is full
       double sum = 0;
-      for(std::size_t j = 0; j < 6; ++j) sum += (m_positions[nb[j]] - m_positions[i]).norm();
+      for(std::size_t j = 0; j < 6; ++j) sum += (m_positions[row[j]] - m_positions[i]).norm();
       m_spacing[i] = sum / 6.;
     });
     m_stats.average_spacing = std::accumulate(m_spacing.begin(), m_spacing.end(), 0.) / double(m_spacing.size());

@@ -12,7 +12,11 @@
 #include "test_shapes.h"
 #include "test_support.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <numeric>
+#include <utility>
 #include <vector>
 
 using namespace test_shapes;
@@ -327,6 +331,118 @@ TEST_CASE("Condition (2) by plane distances equals the orthant test", "[relevant
       if(facets[a] < 0) by_distance = by_distance && (p[a] > f[a]);
     }
     CHECK(by_distance == PSSI::behind_relevant_facets(p, f, facets));
+  }
+}
+
+TEST_CASE("Neighbour queries on a lattice equal brute force, ties to the smaller index", "[neighbors]")
+{
+  // a 12 x 10 x 8 grid in shuffled order: a lattice point has 6 neighbours at distance 1 and
+  // a cell centre 8 corners at one distance, so ties decide most answers
+  std::vector<V> grid;
+  for(int x = 0; x < 12; ++x)
+    for(int y = 0; y < 10; ++y)
+      for(int z = 0; z < 8; ++z) grid.push_back(V(x, y, z));
+  CGAL::Random rng(21);
+  for(std::size_t i = grid.size() - 1; i > 0; --i) std::swap(grid[i], grid[std::size_t(rng.get_int(0, int(i) + 1))]);
+  const Points points = to_points(grid);
+  const PSSI::Neighbor_search<K> search(points);
+  std::vector<V> queries;
+  for(int i = 0; i < 300; ++i) queries.push_back(grid[std::size_t(rng.get_int(0, int(grid.size())))]);
+  for(int i = 0; i < 300; ++i) queries.push_back(V(rng.get_int(0, 11), rng.get_int(0, 9), rng.get_int(0, 7)) + V(0.5, 0.5, 0.5));
+  for(int i = 0; i < 300; ++i) queries.push_back(V(rng.get_double(-30, 40), rng.get_double(-30, 40), rng.get_double(-30, 40)));
+  std::size_t mismatches = 0, bad_bounds = 0, bad_lists = 0;
+  std::vector<std::size_t> list;
+  for(const V& q : queries)
+  {
+    std::vector<std::pair<double, std::size_t> > by_distance;
+    for(std::size_t i = 0; i < grid.size(); ++i) by_distance.emplace_back((grid[i] - q).squaredNorm(), i);
+    std::sort(by_distance.begin(), by_distance.end());
+    const K::Point_3 p(q[0], q[1], q[2]);
+    if(search.nearest(p) != by_distance[0].second) ++mismatches;
+    const double d = std::sqrt(by_distance[0].first);
+    const double bound = search.nearest_distance_lower_bound(p, 0.25);
+    if(!(bound <= d && bound >= d / 1.25 - 1e-12)) ++bad_bounds;
+    // k nearest of q, and of the nearest lattice point without itself
+    search.k_nearest(p, 13, list);
+    for(std::size_t j = 0; j < 13; ++j) if(list.size() != 13 || list[j] != by_distance[j].second) { ++bad_lists; break; }
+    const std::size_t self = by_distance[0].second;
+    search.k_nearest_of(self, 13, list);
+    std::vector<std::pair<double, std::size_t> > others;
+    for(std::size_t i = 0; i < grid.size(); ++i)
+      if(i != self) others.emplace_back((grid[i] - grid[self]).squaredNorm(), i);
+    std::sort(others.begin(), others.end());
+    for(std::size_t j = 0; j < 13; ++j) if(list.size() != 13 || list[j] != others[j].second) { ++bad_lists; break; }
+  }
+  CHECK(mismatches == 0);
+  CHECK(bad_bounds == 0);
+  CHECK(bad_lists == 0);
+}
+
+TEST_CASE("On a lattice sphere, the relevant point search equals a brute-force argmin with ties", "[relevant]")
+{
+  // the integer points within 1/2 of a sphere of radius 8, in shuffled order, with radial
+  // normals, in the axis-aligned frame: mirror images have equal distances and equal
+  // normal products, and points lie exactly on the orthant boundaries, so that the answer
+  // often rests on the tie rule (the smaller index)
+  Sample s;
+  for(int x = -9; x <= 9; ++x)
+    for(int y = -9; y <= 9; ++y)
+      for(int z = -9; z <= 9; ++z)
+      {
+        const V p(x, y, z);
+        if(std::abs(p.norm() - 8) >= 0.5) continue;
+        s.points.push_back(p);
+        s.normals.push_back(p.normalized());
+      }
+  CGAL::Random rng(5);
+  for(std::size_t i = s.points.size() - 1; i > 0; --i)
+  {
+    const std::size_t j = std::size_t(rng.get_int(0, int(i) + 1));
+    std::swap(s.points[i], s.points[j]);
+    std::swap(s.normals[i], s.normals[j]);
+  }
+  Analytic_setup setup(s);
+  setup.frame.origin = V::Zero();
+  setup.frame.axes = Eigen::Matrix3d::Identity();
+  setup.frame.lo = V(-9, -9, -9);
+  setup.frame.hi = V(9, 9, 9);
+  for(auto rule : {PSS::Relevant_point_rule::Ray_tube, PSS::Relevant_point_rule::Paper_nearest})
+  {
+    CAPTURE(int(rule));
+    PSSI::Relevant_point_settings settings;
+    settings.rule = rule;
+    settings.spacing = setup.spacing;
+    settings.tube_radius = 2 * setup.spacing;
+    PSSI::Relevant_point_finder<K> finder(*setup.search, setup.positions, setup.normals, setup.oriented, setup.frame, settings, K());
+    std::size_t checked = 0, found = 0, tied = 0, wrong = 0;
+    for(std::size_t f = 0; f < setup.positions.size(); ++f)
+    {
+      const V nf = setup.normals[f];
+      const Eigen::Vector3i facets = PSSI::relevant_facets(setup.frame.direction(nf), settings.dead_zone);
+      if(facets.isZero()) continue;
+      const V uf = setup.frame.coordinates(setup.positions[f]);
+      std::size_t best = PSSI::no_index, ties = 0;
+      double best_d2 = 1e300;
+      for(std::size_t p = 0; p < setup.positions.size(); ++p)
+      {
+        if(!finder.admissible(f, p, nf, uf, facets)) continue;
+        if(rule == PSS::Relevant_point_rule::Ray_tube && !finder.in_tube(f, p, nf)) continue;
+        const double d2 = (setup.positions[p] - setup.positions[f]).squaredNorm();
+        if(d2 < best_d2) { best_d2 = d2; best = p; ties = 0; }
+        else if(d2 == best_d2) ++ties;
+      }
+      PSSI::Feature_pair pair;
+      if(rule == PSS::Relevant_point_rule::Ray_tube) finder.find_on_ray(f, nf, pair);
+      else finder.find_nearest(f, nf, std::numeric_limits<double>::max(), pair);
+      if(pair.relevant != best) ++wrong;
+      ++checked;
+      if(best != PSSI::no_index) ++found;
+      if(ties > 0) ++tied;
+    }
+    INFO(checked << " features, " << found << " with a relevant point, " << tied << " of them tied");
+    CHECK(wrong == 0);
+    CHECK(found > checked / 2);
+    CHECK(tied > found / 4);
   }
 }
 

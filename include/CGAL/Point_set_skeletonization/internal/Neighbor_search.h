@@ -21,6 +21,7 @@
 #include <CGAL/property_map.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <iterator>
 #include <limits>
@@ -65,20 +66,31 @@ public:
   const Tree& tree() const { return m_tree; }
   Distance distance() const { return Distance(m_map); }
 
-  /// the `k` nearest points of `q`, nearest first; `exclude` (an index) is skipped.
+  /// the `k` nearest points of `q`, nearest first, ties to the smaller index; `exclude` (an
+  /// index) is skipped.
   void k_nearest(const Point& q, std::size_t k, std::vector<std::size_t>& out,
                  std::size_t exclude = std::size_t(-1)) const
   {
-    out.clear();
-    const std::size_t want = (std::min)(k + (exclude < size() ? 1 : 0), size());
-    if(want == 0) return;
-    K_search search(m_tree, q, static_cast<unsigned int>(want), FT(0), true, distance());
-    for(const auto& it : search)
-    {
-      if(it.first == exclude) continue;
-      if(out.size() == k) break;
-      out.push_back(it.first);
-    }
+    out.resize(k);
+    out.resize(k_nearest(q, k, out.data(), exclude));
+  }
+
+  /// the same into `out[0..m)`, which has room for `k`; returns m (below `k` only when there
+  /// are fewer points). (A depth-first descent with a bounded heap that lives with the
+  /// thread: no allocation per query, the hot loop of the neighbour cache.)
+  std::size_t k_nearest(const Point& q, std::size_t k, std::size_t* out,
+                        std::size_t exclude = std::size_t(-1)) const
+  {
+    if(k == 0 || m_points.empty()) return 0;
+    static thread_local std::vector<Candidate> heap;
+    heap.clear();
+    heap.reserve(k);
+    const double c[3] = {CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())};
+    double offset[3] = {0, 0, 0};
+    k_nearest_in(m_tree.root(), c, offset, k, exclude, heap);
+    std::sort_heap(heap.begin(), heap.end());
+    for(std::size_t i = 0; i < heap.size(); ++i) out[i] = heap[i].second;
+    return heap.size();
   }
 
   /// the `k` nearest other points of the point of index `i`, nearest first.
@@ -98,8 +110,25 @@ public:
     double offset[3] = {0, 0, 0};
     std::size_t best = 0;
     double best_d2 = (std::numeric_limits<double>::max)();
-    nearest_in(m_tree.root(), c, offset, best, best_d2);
+    nearest_in(m_tree.root(), c, offset, best, best_d2, 1.);
     return best;
+  }
+
+  /// a lower bound of the distance from `q` to the nearest point, at least
+  /// `1 / (1 + eps)` times that distance. (The descent skips the cells that cannot hold a
+  /// point nearer than `1 / (1 + eps)` times the best so far: far from the points, the
+  /// exact query reads every leaf along the ball's contact with the surface, O(d / h) of
+  /// them for a ball of radius d at spacing h, and that grows with the square root of n.)
+  double nearest_distance_lower_bound(const Point& q, double eps) const
+  {
+    CGAL_precondition(!m_points.empty() && eps >= 0);
+    const double c[3] = {CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())};
+    double offset[3] = {0, 0, 0};
+    std::size_t best = 0;
+    double best_d2 = (std::numeric_limits<double>::max)();
+    const double factor = (1 + eps) * (1 + eps);
+    nearest_in(m_tree.root(), c, offset, best, best_d2, factor);
+    return std::sqrt(best_d2) / (1 + eps);
   }
 
   /// every point within distance `r` of `q` (in no particular order).
@@ -119,9 +148,9 @@ public:
 private:
   // `offset[a]`: the signed distance from `q` to the last cut of axis a crossed on the way to
   // `node`, so that their squares sum to a lower bound of the distance to any point of it
-  // (Arya and Mount)
+  // (Arya and Mount); a cell is entered when `factor` times that bound is not above the best
   void nearest_in(typename Tree::Node_const_handle node, const double* q, double* offset,
-                  std::size_t& best, double& best_d2) const
+                  std::size_t& best, double& best_d2, double factor) const
   {
     if(node->is_leaf())
     {
@@ -140,14 +169,57 @@ private:
     const int cd = inner->cutting_dimension();
     const double diff = q[cd] - CGAL::to_double(inner->cutting_value());
     const bool below = diff < 0;
-    nearest_in(below ? inner->lower() : inner->upper(), q, offset, best, best_d2);
+    nearest_in(below ? inner->lower() : inner->upper(), q, offset, best, best_d2, factor);
     const double old = offset[cd];
     offset[cd] = diff;
     // summed afresh rather than updated, so that rounding never puts it above the computed
     // distance of a point of the far cell (ties must reach the comparison below)
     const double far_d2 = offset[0] * offset[0] + offset[1] * offset[1] + offset[2] * offset[2];
-    if(far_d2 <= best_d2)  // <=: a point of equal distance and smaller index may lie there
-      nearest_in(below ? inner->upper() : inner->lower(), q, offset, best, best_d2);
+    if(factor * far_d2 <= best_d2)  // <=: a point of equal distance and smaller index may lie there
+      nearest_in(below ? inner->upper() : inner->lower(), q, offset, best, best_d2, factor);
+    offset[cd] = old;
+  }
+
+  // (squared distance, index): the heap's top is the farthest, ties ordered by index
+  typedef std::pair<double, std::size_t> Candidate;
+
+  void k_nearest_in(typename Tree::Node_const_handle node, const double* q, double* offset, std::size_t k,
+                    std::size_t exclude, std::vector<Candidate>& heap) const
+  {
+    if(node->is_leaf())
+    {
+      const auto* leaf = static_cast<typename Tree::Leaf_node_const_handle>(node);
+      for(auto it = leaf->begin(); it != leaf->end(); ++it)
+      {
+        if(*it == exclude) continue;
+        const Point& p = m_points[*it];
+        const double dx = CGAL::to_double(p.x()) - q[0], dy = CGAL::to_double(p.y()) - q[1],
+                     dz = CGAL::to_double(p.z()) - q[2];
+        const Candidate candidate(dx * dx + dy * dy + dz * dz, *it);
+        if(heap.size() < k)
+        {
+          heap.push_back(candidate);
+          std::push_heap(heap.begin(), heap.end());
+        }
+        else if(candidate < heap.front())
+        {
+          std::pop_heap(heap.begin(), heap.end());
+          heap.back() = candidate;
+          std::push_heap(heap.begin(), heap.end());
+        }
+      }
+      return;
+    }
+    const auto* inner = static_cast<typename Tree::Internal_node_const_handle>(node);
+    const int cd = inner->cutting_dimension();
+    const double diff = q[cd] - CGAL::to_double(inner->cutting_value());
+    const bool below = diff < 0;
+    k_nearest_in(below ? inner->lower() : inner->upper(), q, offset, k, exclude, heap);
+    const double old = offset[cd];
+    offset[cd] = diff;
+    const double far_d2 = offset[0] * offset[0] + offset[1] * offset[1] + offset[2] * offset[2];
+    if(heap.size() < k || far_d2 <= heap.front().first)  // <=: ties to the smaller index
+      k_nearest_in(below ? inner->upper() : inner->lower(), q, offset, k, exclude, heap);
     offset[cd] = old;
   }
 

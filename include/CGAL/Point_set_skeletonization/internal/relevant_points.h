@@ -88,8 +88,14 @@ inline bool behind_relevant_facets(const Vec3& u_candidate, const Vec3& u_featur
 // of a relevant facet are never entered; without that, the scan of a feature on a fat part
 // read every point of its own side within reach, O(n) visits per scan at n points. The
 // queue holds cells and points by distance; at equal distance cells come first and points
-// by index, so that the order does not depend on the tree. `visit(index, squared distance)`
-// returns true to stop the scan.
+// by index, so that the order does not depend on the tree. `filter(index)` sees every point
+// of the orthant that a leaf holds within the distance bound and says whether it is a
+// candidate, or that the scan must stop; only candidates enter the queue (on a fat part the
+// nearest admissible point lies beyond thousands of nearer orthant points with normals
+// that are not opposite enough: elephant 1M, about 1 800 per scan). `visit(index, squared
+// distance)` sees the candidates nearest first and returns true to stop the scan.
+enum class Scan_verdict { Skip, Keep, Stop };
+
 template <class Tree>
 class Orthant_scan
 {
@@ -103,8 +109,8 @@ public:
       if(facets[a] != 0) m_constraints[m_count++] = double(facets[a]) * frame.axes.col(a);
   }
 
-  template <class Visitor>
-  void run(const Tree& tree, double max_squared_distance, const Visitor& visit)
+  template <class Filter, class Visitor>
+  void run(const Tree& tree, double max_squared_distance, const Filter& filter, const Visitor& visit)
   {
     if(tree.size() == 0) return;
     m_queue.clear();
@@ -132,9 +138,12 @@ public:
         {
           const std::size_t p = *it;
           const double d2 = (m_positions[p] - m_apex).squaredNorm();
-          if(d2 <= max_squared_distance &&
-             behind_relevant_facets(m_frame.coordinates(m_positions[p]), m_apex_coordinates, m_facets))
-            push(Entry{d2, nullptr, p, e.box});
+          if(d2 > max_squared_distance ||
+             !behind_relevant_facets(m_frame.coordinates(m_positions[p]), m_apex_coordinates, m_facets))
+            continue;
+          const Scan_verdict verdict = filter(p);
+          if(verdict == Scan_verdict::Stop) return;
+          if(verdict == Scan_verdict::Keep) push(Entry{d2, nullptr, p, e.box});
         }
       }
       else
@@ -306,7 +315,7 @@ public:
     pair.feature = f;
     const Eigen::Vector3i facets = relevant_facets(m_frame.direction(nf), m_settings.dead_zone);
     if(facets.isZero()) return Pair_status::No_facet;
-    const std::size_t r = nearest_admissible(f, nf, m_frame.coordinates(m_positions[f]), facets, max_length);
+    const std::size_t r = nearest_admissible(f, nf, facets, max_length);
     if(r == no_index) return Pair_status::No_relevant_point;
     pair.relevant = r;
     pair.length = (m_positions[r] - m_positions[f]).norm();
@@ -340,6 +349,10 @@ public:
     const double h = m_settings.spacing;
     const double rho = m_settings.tube_radius;
     const double ball = std::sqrt(rho * rho + 0.25 * h * h);
+    // d may be a lower bound of the distance to the nearest point: the windows then clear
+    // less and still cover the tube. An exact d costs O(d / h) leaves far from the surface
+    // (elephant 1M: 54 us per ray, against 23 us with this bound).
+    const double distance_slack = 0.25;
     // samples outside the box still see the points within `ball` of it
     const double t_max = exit_distance(uf, -m_frame.direction(nf), ball) + ball;
     const Vec3& pf = m_positions[f];
@@ -350,7 +363,7 @@ public:
     {
       const Vec3 sample = pf - t * nf;
       const typename GT::Point_3 q = to_point(m_traits, sample);
-      const double d = (m_positions[m_search.nearest(q)] - sample).norm();
+      const double d = m_search.nearest_distance_lower_bound(q, distance_slack);
       double cleared = 0.5 * h;
       if(d > ball)
         cleared = std::sqrt(d * d - rho * rho);
@@ -372,8 +385,7 @@ public:
   // The paper's argmin: the nearest admissible point, by nearest-first scans of the groups
   // of points whose normals can be opposite; each scan stops at its first admissible point
   // or past the best distance so far.
-  std::size_t nearest_admissible(std::size_t f, const Vec3& nf, const Vec3& uf, const Eigen::Vector3i& facets,
-                                 double max_length) const
+  std::size_t nearest_admissible(std::size_t f, const Vec3& nf, const Eigen::Vector3i& facets, double max_length) const
   {
     const double bound = (std::min)(max_length, m_frame.diagonal());
     double best_d2 = bound * bound;
@@ -381,11 +393,18 @@ public:
     Orthant_scan<typename Normal_direction_index<GT>::Tree> scan(m_positions, m_frame, f, facets);
     m_by_normal.for_each_candidate_group(nf, m_settings.theta, [&](const typename Normal_direction_index<GT>::Tree& tree)
     {
-      scan.run(tree, best_d2, [&](std::size_t p, double d2)
+      if(visits > m_settings.max_visits) return;
+      scan.run(tree, best_d2, [&](std::size_t p)
       {
-        if(d2 > best_d2 || (d2 == best_d2 && p > best) || ++visits > m_settings.max_visits) return true;
-        if(admissible(f, p, nf, uf, facets)) { best = p; best_d2 = d2; return true; }
-        return false;
+        if(++visits > m_settings.max_visits) return Scan_verdict::Stop;
+        return p != f && m_oriented[p] && m_normals[p].dot(nf) < m_settings.theta ? Scan_verdict::Keep
+                                                                                 : Scan_verdict::Skip;
+      },
+      [&](std::size_t p, double d2)
+      {
+        // the first candidate is the group's nearest admissible point (conditions (1), (2))
+        if(d2 < best_d2 || (d2 == best_d2 && p < best)) { best = p; best_d2 = d2; }
+        return true;
       });
     });
     return best;
