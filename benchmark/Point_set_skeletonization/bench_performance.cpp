@@ -68,9 +68,11 @@ typedef CGAL::Surface_mesh<Point_3> Mesh;
 
 const char* const child_flag = "--internal-child-run";
 
-// The stages that loop over the input points; their summed time gives the parallel speedup
-// "on the per-point stages".
-const std::set<std::string> per_point_stages = {"input", "normals", "features", "normal optimization", "correspondence"};
+// The stages that loop over the input points or the feature points (the list:
+// jet fitting, PCA, feature extremes, relevant-point search, correspondence); their summed
+// time gives the parallel speedup "on the per-point stages".
+const std::set<std::string> per_point_stages = {"input", "normals", "features", "normal optimization",
+                                                "relevant points", "correspondence"};
 // The stages that wrap reused CGAL code: PCA normals + MST orientation ("normals") and jet
 // fitting ("features", which also holds our cheap extremum search).
 const std::set<std::string> cgal_stages = {"normals", "features"};
@@ -276,11 +278,12 @@ std::vector<Point_3> sample_mesh(const Mesh& mesh, std::size_t n, unsigned seed)
 // the child: one configuration, results on stdout as "key value" lines
 
 template <class ConcurrencyTag>
-int run_ours(const std::vector<Point_3>& points)
+int run_ours(const std::vector<Point_3>& points, std::size_t orientation_step)
 {
   typedef CGAL::Hybrid_feature_point_skeletonization<std::vector<Point_3>, K, CGAL::Default, ConcurrencyTag> Skeletonization;
   typename Skeletonization::Skeleton skeleton;
   Skeletonization skeletonization(points);
+  skeletonization.set_options(CGAL::Point_set_skeletonization::Parameters().orientation_step(orientation_step));
 
   std::cout << "base_kb " << status_kb("VmRSS") << "\n";
   CGAL::Real_timer wall;
@@ -358,13 +361,14 @@ int run_mcf(Mesh& mesh)
 // argv: self --internal-child-run <mesh> <points> <seq|par|mcf> <seed> <timeout>
 int child_main(int argc, char** argv)
 {
-  if(argc < 7) { std::cout << "error bad child arguments\n"; return EXIT_FAILURE; }
+  if(argc < 8) { std::cout << "error bad child arguments\n"; return EXIT_FAILURE; }
   const std::string path = argv[2];
   std::size_t n = 0;
   parse_size(argv[3], n);
   const std::string method = argv[4];
   const unsigned seed = unsigned(std::atoi(argv[5]));
   const unsigned timeout = unsigned(std::atoi(argv[6]));
+  const std::size_t orientation_step = std::size_t((std::max)(1, std::atoi(argv[7])));
   if(timeout > 0) ::alarm(timeout);  // SIGALRM ends a run that takes too long
 
   Mesh mesh;
@@ -373,9 +377,9 @@ int child_main(int argc, char** argv)
 
   const std::vector<Point_3> points = sample_mesh(mesh, n, seed);
   mesh.clear();
-  if(method == "seq") return run_ours<CGAL::Sequential_tag>(points);
+  if(method == "seq") return run_ours<CGAL::Sequential_tag>(points, orientation_step);
 #ifdef CGAL_LINKED_WITH_TBB
-  if(method == "par") return run_ours<CGAL::Parallel_tag>(points);
+  if(method == "par") return run_ours<CGAL::Parallel_tag>(points, orientation_step);
 #endif
   std::cout << "error unknown or unavailable method " << method << "\n";
   return EXIT_FAILURE;
@@ -465,15 +469,16 @@ Run parse_child_output(const std::string& text)
 }
 
 Run spawn(const std::string& self, const std::string& mesh_path, std::size_t n, const std::string& method,
-          unsigned seed, unsigned timeout)
+          unsigned seed, unsigned timeout, std::size_t orientation_step)
 {
   Run failed;
   char name[] = "/tmp/bench_performance_XXXXXX";
   const int fd = ::mkstemp(name);
   if(fd < 0) { failed.error = std::string("mkstemp: ") + std::strerror(errno); return failed; }
-  const std::string size = std::to_string(n), seed_s = std::to_string(seed), timeout_s = std::to_string(timeout);
+  const std::string size = std::to_string(n), seed_s = std::to_string(seed), timeout_s = std::to_string(timeout),
+                    step_s = std::to_string(orientation_step);
   std::vector<const char*> args = {self.c_str(), child_flag, mesh_path.c_str(), size.c_str(), method.c_str(),
-                                   seed_s.c_str(), timeout_s.c_str(), nullptr};
+                                   seed_s.c_str(), timeout_s.c_str(), step_s.c_str(), nullptr};
   std::cout.flush();
   std::cerr.flush();
   const pid_t pid = ::fork();
@@ -515,6 +520,7 @@ struct Options
   std::vector<std::size_t> sizes = {10000, 20000, 80000, 320000, 1000000};
   std::string markdown, plot;
   unsigned repeat = 1, seed = 7, timeout = 900;
+  std::size_t orientation_step = 1;  // Parameters::orientation_step()
   bool parallel = true, mcf = true;
   std::string command;
   double cores_before = 0, cores_after = 0;  // available_cores() at the start and at the end
@@ -534,6 +540,7 @@ void usage(const char* self)
     "  --timeout SEC       per-run limit; larger sizes of that method are skipped after it (default 900)\n"
     "  --no-parallel       sequential runs only\n"
     "  --no-mcf            do not run Mean_curvature_flow_skeletonization\n"
+    "  --orientation-step S  Parameters::orientation_step() of our runs (default 1)\n"
     "  --markdown FILE     write the report as Markdown\n"
     "  --plot FILE.svg     write a log-log plot of time against points\n";
 }
@@ -598,7 +605,8 @@ void write_markdown(std::ostream& out, const Options& options, const Results& re
 #else
       << ", no TBB (sequential only)\n"
 #endif
-      << "- runs per configuration: " << options.repeat << " (fastest kept), sampling seed " << options.seed << "\n\n";
+      << "- runs per configuration: " << options.repeat << " (fastest kept), sampling seed " << options.seed << "\n"
+      << "- parameters: defaults" << (options.orientation_step != 1 ? ", orientation_step(" + std::to_string(options.orientation_step) + ")" : std::string()) << "\n\n";
 
   out << "## Command\n\n```\n" << options.command << "\n```\n\n";
   if(!options.complete) out << "**Partial report: the run is still going on, or was interrupted.**\n\n";
@@ -1057,6 +1065,7 @@ int main(int argc, char** argv)
     else if(a == "--timeout") options.timeout = unsigned((std::max)(0, std::atoi(value().c_str())));
     else if(a == "--no-parallel") options.parallel = false;
     else if(a == "--no-mcf") options.mcf = false;
+    else if(a == "--orientation-step") options.orientation_step = std::size_t((std::max)(1, std::atoi(value().c_str())));
     else if(!a.empty() && a[0] == '-') { std::cerr << "unknown option " << a << "\n"; usage(argv[0]); return EXIT_FAILURE; }
     else options.data_dir = a;
   }
@@ -1111,7 +1120,7 @@ int main(int argc, char** argv)
         Run best;
         for(unsigned k = 0; k < options.repeat; ++k)
         {
-          Run r = spawn(self, paths[m], n, method, options.seed, options.timeout);
+          Run r = spawn(self, paths[m], n, method, options.seed, options.timeout, options.orientation_step);
           if(k == 0 || (r.ok && (!best.ok || r.wall < best.wall))) best = r;
           if(!r.ok) break;
         }
@@ -1136,7 +1145,7 @@ int main(int argc, char** argv)
       Run best;
       for(unsigned k = 0; k < options.repeat; ++k)
       {
-        Run r = spawn(self, paths[m], 0, "mcf", options.seed, options.timeout);
+        Run r = spawn(self, paths[m], 0, "mcf", options.seed, options.timeout, options.orientation_step);
         if(k == 0 || (r.ok && (!best.ok || r.wall < best.wall))) best = r;
         if(!r.ok) break;
       }

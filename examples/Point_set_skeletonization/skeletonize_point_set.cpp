@@ -157,6 +157,8 @@ std::vector<Setting> settings()
          [](PSS::Parameters& p, double v) { p.max_chord_angle(v); });
   number("object-link-factor", "links between points of one object are shorter than this x their spacing",
        d.object_link_factor(), [](PSS::Parameters& p, double v) { p.object_link_factor(v); });
+  count("orientation-step", "n > 1: from 10 000 points on, CGAL's MST orients every n-th point, propagation the rest",
+        d.orientation_step(), [](PSS::Parameters& p, std::size_t v) { p.orientation_step(v); });
   count("max-orientation-points", "points oriented by CGAL's MST; beyond, a spread subset and propagation",
         d.max_orientation_points(), [](PSS::Parameters& p, std::size_t v) { p.max_orientation_points(v); });
   count("max-relevant-point-visits", "points visited at most by one nearest-first search", d.max_relevant_point_visits(),

@@ -242,7 +242,7 @@ public:
       {
         Point_set_skeletonization::internal::orient_normals<ConcurrencyTag>(
           m_points, m_positions, m_neighbors, m_options.number_of_geometry_neighbors(),
-          m_options.max_orientation_points(), m_traits, estimation);
+          m_options.orientation_step(), m_options.max_orientation_points(), m_traits, estimation);
         m_stats.normals_flipped = estimation.flipped_globally;
       }
       else
@@ -256,7 +256,7 @@ public:
         : std::function<bool(double)>();
       if(!Point_set_skeletonization::internal::estimate_oriented_normals<ConcurrencyTag>(
            m_points, m_positions, m_neighbors, m_options.number_of_geometry_neighbors(),
-           m_options.max_orientation_points(), m_traits, forward, estimation))
+           m_options.orientation_step(), m_options.max_orientation_points(), m_traits, forward, estimation))
         throw Point_set_skeletonization::Cancelled();
       m_stats.normals_flipped = estimation.flipped_globally;
     }

@@ -188,15 +188,30 @@ TEST_CASE("Ellipsoid: the curvature extremes include the tips", "[features]")
   CHECK(tip[1]);
 }
 
+TEST_CASE("The tree's subset: every step-th point from 10 000 points on, at most the cap", "[normals]")
+{
+  CHECK(PSSI::orientation_subset(9999, 2, 250000).size() == 9999);
+  const auto half = PSSI::orientation_subset(20000, 2, 250000);
+  REQUIRE(half.size() == 10000);
+  for(std::size_t j = 0; j < half.size(); ++j) CHECK(half[j] == 2 * j + 1);
+  CHECK(PSSI::orientation_subset(1000000, 2, 250000).size() == 250000);
+  CHECK(PSSI::orientation_subset(1000000, 1, 250000).size() == 250000);
+  CHECK(PSSI::orientation_subset(100000, 1, 250000).size() == 100000);
+  CHECK(PSS::Parameters().orientation_step() == 1);
+}
+
 TEST_CASE("Torus: outward normals, with the tree on every point or on a subset", "[normals]")
 {
   const Sample s = torus(20000, 3, 1);
   Points points = to_points(s.points);
-  // 2000: CGAL's tree orients a tenth of the points, propagation the rest
-  const std::size_t limit = GENERATE(std::size_t(250000), std::size_t(2000));
-  CAPTURE(limit);
+  // (1, 250000), the default: the tree on every point; (2, 250000): on every second point;
+  // (1, 2000): on a tenth of the points; propagation the rest
+  const auto setting = GENERATE(std::make_pair(std::size_t(1), std::size_t(250000)),
+                                std::make_pair(std::size_t(2), std::size_t(250000)),
+                                std::make_pair(std::size_t(1), std::size_t(2000)));
+  CAPTURE(setting.first, setting.second);
   Skeletonization sk(points);
-  sk.set_options(PSS::Parameters().max_orientation_points(limit));
+  sk.set_options(PSS::Parameters().orientation_step(setting.first).max_orientation_points(setting.second));
   sk.estimate_normals();
   CHECK(sk.statistics().unoriented_normals == 0);
   std::size_t outward = 0;

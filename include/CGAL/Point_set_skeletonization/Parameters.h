@@ -236,13 +236,28 @@ public:
   /// sets `max_chord_angle()` and returns `*this`. \pre `v > 0 && v <= 180`
   Parameters& max_chord_angle(double v) { CGAL_precondition(v > 0 && v <= 180); m_max_chord_angle = v; return *this; }
 
-  /// the largest number of points visited by the paper's nearest-point scan of one feature
-  /// point (the points of the orthant behind the feature, condition (2), nearest first).
+  /// the largest number of points read by the paper's nearest-point scan of one feature
+  /// point (the points of the orthant behind the feature, condition (2), nearest first, whose
+  /// normals may be opposite).
   /// Not in the paper; it bounds the running time on large, fat parts.
   /// %Default: 50000. Range: positive.
   std::size_t max_relevant_point_visits() const { return m_max_visits; }
   /// sets `max_relevant_point_visits()` and returns `*this`. \pre `v > 0`
   Parameters& max_relevant_point_visits(std::size_t v) { CGAL_precondition(v > 0); m_max_visits = v; return *this; }
+
+  /// which points CGAL's minimum spanning tree orients (Section 4.2 (a)): with 1, every point
+  /// (up to `max_orientation_points()`); with s > 1 and at least 10 000 points, every s-th
+  /// point of an internal order along a space-filling curve, an evenly spread subset, and
+  /// every other point takes the sign of its nearest oriented neighbour with a similar normal.
+  /// Not in the paper. The tree is sequential code and takes about 1.8 kB per point: 2 makes
+  /// the normal stage 1.6 times as fast and lowers the peak memory by 25% (elephant, 100 000
+  /// points), but the skeletons change. On the quality suite as many ground-truth
+  /// topologies are right (84 of 108) and the mean centredness is 0.837 instead of 0.840,
+  /// but the man model at 20 000 points loses its head branch.
+  /// %Default: 1. Range: positive.
+  std::size_t orientation_step() const { return m_orientation_step; }
+  /// sets `orientation_step()` and returns `*this`. \pre `v >= 1`
+  Parameters& orientation_step(std::size_t v) { CGAL_precondition(v >= 1); m_orientation_step = v; return *this; }
 
   /// the largest number of points oriented by CGAL's minimum spanning tree (Section 4.2 (a)).
   /// Beyond it, the tree orients an evenly spread subset of that many points and every other
@@ -469,6 +484,7 @@ private:
   int m_expected_genus = -1;
   std::size_t m_smoothing_passes = 1;
   std::size_t m_min_points = 300;
+  std::size_t m_orientation_step = 1;
   std::size_t m_max_orientation_points = 250000;
   double m_object_link_factor = 3;
 };

@@ -100,26 +100,37 @@ void propagate_orientation(const Neighbor_lists& neighbors, std::vector<Vec3>& n
   }
 }
 
+// The points that CGAL's minimum spanning tree orients: every point, or, from 10 000 points
+// on, every `step`-th point of the internal (Morton) order, an evenly spread subset; never
+// more than `max_points`.
+inline std::vector<std::size_t> orientation_subset(std::size_t n, std::size_t step, std::size_t max_points)
+{
+  std::size_t target = n >= 10000 && step > 1 ? n / step : n;
+  target = (std::min)(target, max_points);
+  std::vector<std::size_t> subset;
+  if(target >= n)
+  {
+    subset.resize(n);
+    std::iota(subset.begin(), subset.end(), std::size_t(0));
+    return subset;
+  }
+  for(std::size_t i = 0; i < n; ++i)
+    if((i + 1) * target / n > i * target / n) subset.push_back(i);
+  return subset;
+}
+
 // Orients `normals` (unit or zero) consistently with CGAL's minimum spanning tree, each
-// object by its own tree, then each object outwards. Beyond `max_points` points, the trees
-// orient every (n / max_points)-th point of the internal (Morton) order, an evenly spread
-// subset, and the others are oriented in waves from it (see propagate_orientation).
+// object by its own tree, then each object outwards. The trees orient the points of
+// orientation_subset(), and the others are oriented in waves from them
+// (propagate_orientation).
 template <class ConcurrencyTag, class GT>
 void orient_normals(const std::vector<typename GT::Point_3>& points, const std::vector<Vec3>& positions,
-                    const Neighbor_lists& neighbors, std::size_t k_geom, std::size_t max_points,
+                    const Neighbor_lists& neighbors, std::size_t k_geom, std::size_t step, std::size_t max_points,
                     const GT& traits, Normal_estimation_result& result)
 {
   typedef typename GT::Vector_3 Vector;
   const std::size_t n = points.size();
-  std::vector<std::size_t> subset;
-  if(n <= max_points)
-  {
-    subset.resize(n);
-    std::iota(subset.begin(), subset.end(), std::size_t(0));
-  }
-  else
-    for(std::size_t i = 0; i < n; ++i)
-      if((i + 1) * max_points / n > i * max_points / n) subset.push_back(i);
+  const std::vector<std::size_t> subset = orientation_subset(n, step, max_points);
 
   std::vector<Vector> normals(n, Vector(0, 0, 0));
   for(std::size_t i : subset) normals[i] = to_vector(traits, result.normals[i]);
@@ -175,8 +186,8 @@ void orient_normals(const std::vector<typename GT::Point_3>& points, const std::
 template <class ConcurrencyTag, class GT>
 bool estimate_oriented_normals(const std::vector<typename GT::Point_3>& points,
                                const std::vector<Vec3>& positions,
-                               const Neighbor_lists& neighbors, std::size_t k_geom, std::size_t max_points,
-                               const GT& traits, const std::function<bool(double)>& callback,
+                               const Neighbor_lists& neighbors, std::size_t k_geom, std::size_t step,
+                               std::size_t max_points, const GT& traits, const std::function<bool(double)>& callback,
                                Normal_estimation_result& result)
 {
   typedef typename GT::Vector_3 Vector;
@@ -195,7 +206,7 @@ bool estimate_oriented_normals(const std::vector<typename GT::Point_3>& points,
   if(!go_on) return false;
   result.normals.resize(n);
   for(std::size_t i = 0; i < n; ++i) result.normals[i] = to_vec3(traits, normals[i]);
-  orient_normals<ConcurrencyTag>(points, positions, neighbors, k_geom, max_points, traits, result);
+  orient_normals<ConcurrencyTag>(points, positions, neighbors, k_geom, step, max_points, traits, result);
   return true;
 }
 
