@@ -879,7 +879,8 @@ private:
         keys[i][a] = cell > 0 ? std::int64_t(std::floor((input[i][a] - lo[a]) / cell)) : 0;
     std::vector<std::size_t> order(n);
     std::iota(order.begin(), order.end(), std::size_t(0));
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return keys[a] < keys[b]; });
+    Point_set_skeletonization::internal::sort_totally<ConcurrencyTag>(order.begin(), order.end(),
+      [&](std::size_t a, std::size_t b) { return keys[a] < keys[b] || (keys[a] == keys[b] && a < b); });
     m_input_to_internal.assign(n, 0);
     std::vector<std::size_t> representative(n);
     for(std::size_t r = 0; r < n; ++r)
@@ -897,7 +898,9 @@ private:
       std::vector<std::uint64_t> code(n, 0);
       for(std::size_t i : m_internal_to_input)
         code[i] = Point_set_skeletonization::internal::morton_code(input[i], lo, extent);
-      std::sort(m_internal_to_input.begin(), m_internal_to_input.end(), [&](std::size_t a, std::size_t b)
+      // distinct points differ in a coordinate: a total order
+      Point_set_skeletonization::internal::sort_totally<ConcurrencyTag>(m_internal_to_input.begin(), m_internal_to_input.end(),
+        [&](std::size_t a, std::size_t b)
       {
         if(code[a] != code[b]) return code[a] < code[b];
         return std::lexicographical_compare(input[a].data(), input[a].data() + 3, input[b].data(), input[b].data() + 3);
@@ -942,7 +945,7 @@ private:
     m_frame = Point_set_skeletonization::internal::compute_frame<Geom_traits>(m_options.frame(), m_points, m_positions);
 
     // One Kd-tree and one neighbour cache serve every stage.
-    m_search.reset(new Search(m_points));
+    m_search.reset(new Search(m_points, ConcurrencyTag()));
     m_neighbors.k = (std::max)({m_options.number_of_neighbors(), m_options.number_of_geometry_neighbors() - 1, std::size_t(6)});
     m_neighbors.k = (std::min)(m_neighbors.k, m_points.size() - 1);
     m_neighbors.indices.assign(m_points.size() * m_neighbors.k, 0);

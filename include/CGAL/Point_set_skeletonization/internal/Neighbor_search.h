@@ -10,8 +10,9 @@
 #define CGAL_POINT_SET_SKELETONIZATION_INTERNAL_NEIGHBOR_SEARCH_H
 
 // A Kd-tree over the indices of a point vector: k nearest neighbours, radius queries and
-// incremental nearest-first scans. It is built once (sequentially, so that it is the same
-// whatever the concurrency tag) and queried concurrently afterwards.
+// incremental nearest-first scans. It is built once, with the concurrency tag (CGAL's
+// parallel build makes the same splits: the tree does not depend on the tag), and queried
+// concurrently afterwards.
 
 #include <CGAL/Search_traits_3.h>
 #include <CGAL/Search_traits_adapter.h>
@@ -19,6 +20,7 @@
 #include <CGAL/Orthogonal_incremental_neighbor_search.h>
 #include <CGAL/Fuzzy_sphere.h>
 #include <CGAL/property_map.h>
+#include <CGAL/tags.h>
 
 #include <algorithm>
 #include <cmath>
@@ -48,14 +50,15 @@ public:
   typedef CGAL::Fuzzy_sphere<Traits> Sphere;
 
   /// `points` must outlive the search structure and must not change.
-  explicit Neighbor_search(const std::vector<Point>& points)
+  template <class ConcurrencyTag = CGAL::Sequential_tag>
+  explicit Neighbor_search(const std::vector<Point>& points, ConcurrencyTag = ConcurrencyTag())
     : m_points(points),
       m_map(CGAL::make_property_map(points)),
       m_tree(boost::counting_iterator<std::size_t>(0),
              boost::counting_iterator<std::size_t>(points.size()),
              typename Tree::Splitter(), Traits(m_map))
   {
-    m_tree.build();
+    m_tree.template build<ConcurrencyTag>();
   }
 
   Neighbor_search(const Neighbor_search&) = delete;

@@ -18,7 +18,13 @@
 #include <boost/iterator/counting_iterator.hpp>
 #include <boost/range/iterator_range.hpp>
 
+#include <algorithm>
 #include <cstddef>
+#include <type_traits>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/parallel_sort.h>
+#endif
 
 namespace CGAL {
 namespace Point_set_skeletonization {
@@ -31,6 +37,22 @@ void parallel_for(std::size_t n, const Function& f)
   auto range = boost::make_iterator_range(boost::counting_iterator<std::size_t>(0),
                                           boost::counting_iterator<std::size_t>(n));
   CGAL::for_each<ConcurrencyTag>(range, [&](std::size_t i) -> bool { f(i); return true; });
+}
+
+// Sorts [first, last) by `less`, in parallel with the parallel tag. `less` must be a strict
+// total order (no two elements equivalent), so that the result does not depend on the
+// algorithm.
+template <class ConcurrencyTag, class Iterator, class Less>
+void sort_totally(Iterator first, Iterator last, const Less& less)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  if(std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value)
+  {
+    tbb::parallel_sort(first, last, less);
+    return;
+  }
+#endif
+  std::sort(first, last, less);
 }
 
 } // namespace internal
