@@ -58,7 +58,11 @@ public:
              boost::counting_iterator<std::size_t>(points.size()),
              typename Tree::Splitter(), Traits(m_map))
   {
+#ifdef CGAL_TBB_STRUCTURE_IN_KD_TREE
     m_tree.template build<ConcurrencyTag>();
+#else
+    m_tree.build();  // CGAL without TBB or with CGAL_DISABLE_TBB_STRUCTURE_IN_KD_TREE
+#endif
   }
 
   Neighbor_search(const Neighbor_search&) = delete;
