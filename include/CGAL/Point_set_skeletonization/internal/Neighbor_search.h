@@ -153,11 +153,14 @@ public:
   }
 
 private:
-  // `offset[a]`: the signed distance from `q` to the last cut of axis a crossed on the way to
-  // `node`, so that their squares sum to a lower bound of the distance to any point of it
-  // (Arya and Mount); a cell is entered when `factor` times that bound is not above the best
-  void nearest_in(typename Tree::Node_const_handle node, const double* q, double* offset,
-                  std::size_t& best, double& best_d2, double factor) const
+  // A depth-first descent that reads the near child first. `offset[a]`: the signed distance
+  // from `q` to the last cut of axis a crossed on the way to `node`, so that their squares
+  // sum to a lower bound of the distance to any point of it (Arya and Mount). `visit(index,
+  // squared distance)` sees the points of the leaves entered; the far child is entered when
+  // `enter(bound)` says so.
+  template <class Visit, class Enter>
+  void descend(typename Tree::Node_const_handle node, const double* q, double* offset,
+               const Visit& visit, const Enter& enter) const
   {
     if(node->is_leaf())
     {
@@ -167,8 +170,7 @@ private:
         const Point& p = m_points[*it];
         const double dx = CGAL::to_double(p.x()) - q[0], dy = CGAL::to_double(p.y()) - q[1],
                      dz = CGAL::to_double(p.z()) - q[2];
-        const double d2 = dx * dx + dy * dy + dz * dz;
-        if(d2 < best_d2 || (d2 == best_d2 && *it < best)) { best = *it; best_d2 = d2; }
+        visit(std::size_t(*it), dx * dx + dy * dy + dz * dz);
       }
       return;
     }
@@ -176,15 +178,25 @@ private:
     const int cd = inner->cutting_dimension();
     const double diff = q[cd] - CGAL::to_double(inner->cutting_value());
     const bool below = diff < 0;
-    nearest_in(below ? inner->lower() : inner->upper(), q, offset, best, best_d2, factor);
+    descend(below ? inner->lower() : inner->upper(), q, offset, visit, enter);
     const double old = offset[cd];
     offset[cd] = diff;
     // summed afresh rather than updated, so that rounding never puts it above the computed
-    // distance of a point of the far cell (ties must reach the comparison below)
+    // distance of a point of the far cell (ties must reach the comparisons)
     const double far_d2 = offset[0] * offset[0] + offset[1] * offset[1] + offset[2] * offset[2];
-    if(factor * far_d2 <= best_d2)  // <=: a point of equal distance and smaller index may lie there
-      nearest_in(below ? inner->upper() : inner->lower(), q, offset, best, best_d2, factor);
+    if(enter(far_d2)) descend(below ? inner->upper() : inner->lower(), q, offset, visit, enter);
     offset[cd] = old;
+  }
+
+  // the nearest point, ties to the smaller index; a far cell is entered when `factor` times
+  // its bound is not above the best
+  void nearest_in(typename Tree::Node_const_handle node, const double* q, double* offset,
+                  std::size_t& best, double& best_d2, double factor) const
+  {
+    descend(node, q, offset,
+            [&](std::size_t i, double d2) { if(d2 < best_d2 || (d2 == best_d2 && i < best)) { best = i; best_d2 = d2; } },
+            // <=: a point of equal distance and smaller index may lie there
+            [&](double bound) { return factor * bound <= best_d2; });
   }
 
   // (squared distance, index): the heap's top is the farthest, ties ordered by index
@@ -193,41 +205,24 @@ private:
   void k_nearest_in(typename Tree::Node_const_handle node, const double* q, double* offset, std::size_t k,
                     std::size_t exclude, std::vector<Candidate>& heap) const
   {
-    if(node->is_leaf())
+    descend(node, q, offset, [&](std::size_t i, double d2)
     {
-      const auto* leaf = static_cast<typename Tree::Leaf_node_const_handle>(node);
-      for(auto it = leaf->begin(); it != leaf->end(); ++it)
+      if(i == exclude) return;
+      const Candidate candidate(d2, i);
+      if(heap.size() < k)
       {
-        if(*it == exclude) continue;
-        const Point& p = m_points[*it];
-        const double dx = CGAL::to_double(p.x()) - q[0], dy = CGAL::to_double(p.y()) - q[1],
-                     dz = CGAL::to_double(p.z()) - q[2];
-        const Candidate candidate(dx * dx + dy * dy + dz * dz, *it);
-        if(heap.size() < k)
-        {
-          heap.push_back(candidate);
-          std::push_heap(heap.begin(), heap.end());
-        }
-        else if(candidate < heap.front())
-        {
-          std::pop_heap(heap.begin(), heap.end());
-          heap.back() = candidate;
-          std::push_heap(heap.begin(), heap.end());
-        }
+        heap.push_back(candidate);
+        std::push_heap(heap.begin(), heap.end());
       }
-      return;
-    }
-    const auto* inner = static_cast<typename Tree::Internal_node_const_handle>(node);
-    const int cd = inner->cutting_dimension();
-    const double diff = q[cd] - CGAL::to_double(inner->cutting_value());
-    const bool below = diff < 0;
-    k_nearest_in(below ? inner->lower() : inner->upper(), q, offset, k, exclude, heap);
-    const double old = offset[cd];
-    offset[cd] = diff;
-    const double far_d2 = offset[0] * offset[0] + offset[1] * offset[1] + offset[2] * offset[2];
-    if(heap.size() < k || far_d2 <= heap.front().first)  // <=: ties to the smaller index
-      k_nearest_in(below ? inner->upper() : inner->lower(), q, offset, k, exclude, heap);
-    offset[cd] = old;
+      else if(candidate < heap.front())
+      {
+        std::pop_heap(heap.begin(), heap.end());
+        heap.back() = candidate;
+        std::push_heap(heap.begin(), heap.end());
+      }
+    },
+    // <=: ties to the smaller index
+    [&](double bound) { return heap.size() < k || bound <= heap.front().first; });
   }
 
   const std::vector<Point>& m_points;

@@ -323,10 +323,15 @@ public:
              ? Pair_status::Fallback : Pair_status::On_ray;
   }
 
+  // condition (1): another point with an oriented normal opposite enough to N'_f
+  bool opposite(std::size_t f, std::size_t p, const Vec3& nf) const
+  {
+    return p != f && m_oriented[p] && m_normals[p].dot(nf) < m_settings.theta;
+  }
+
   bool admissible(std::size_t f, std::size_t p, const Vec3& nf, const Vec3& uf, const Eigen::Vector3i& facets) const
   {
-    return p != f && m_oriented[p] && m_normals[p].dot(nf) < m_settings.theta &&
-           behind_relevant_facets(m_frame.coordinates(m_positions[p]), uf, facets);
+    return opposite(f, p, nf) && behind_relevant_facets(m_frame.coordinates(m_positions[p]), uf, facets);
   }
 
   bool in_tube(std::size_t f, std::size_t p, const Vec3& nf) const
@@ -397,8 +402,7 @@ public:
       scan.run(tree, best_d2, [&](std::size_t p)
       {
         if(++visits > m_settings.max_visits) return Scan_verdict::Stop;
-        return p != f && m_oriented[p] && m_normals[p].dot(nf) < m_settings.theta ? Scan_verdict::Keep
-                                                                                 : Scan_verdict::Skip;
+        return opposite(f, p, nf) ? Scan_verdict::Keep : Scan_verdict::Skip;
       },
       [&](std::size_t p, double d2)
       {
