@@ -637,7 +637,9 @@ void write_markdown(std::ostream& out, const Options& options, const Results& re
     }
   }
   out << "\n\"CGAL stages\" are the stages `normals` (PCA + MST orientation) and `features` (jet fitting, "
-      << "plus our extremum search); \"our stages\" is the rest of the wall time. "
+      << "plus our extremum search); \"our stages\" is the rest of the wall time. With the parallel tag, "
+      << "the jet fits run alongside CGAL's sequential MST and count in `normals`; `features` then only "
+      << "refits the patches that lose neighbours of another sheet, so compare `normals` + `features`. "
       << "\"per-point stages\" are " ;
   {
     bool first = true;
@@ -771,6 +773,10 @@ void write_markdown(std::ostream& out, const Options& options, const Results& re
         out << (first ? "" : ", ") << st << " " << fixed(s->stage(st) / p->stage(st), 2) << "×";
         first = false;
       }
+      // the parallel run fits the jets of `features` during `normals`
+      const std::set<std::string> jets_stages{"normals", "features"};
+      if(p->sum_of(jets_stages) > 0)
+        out << "; normals + features " << fixed(s->sum_of(jets_stages) / p->sum_of(jets_stages), 2) << "×";
       out << ")\n";
     }
   out << "\n";

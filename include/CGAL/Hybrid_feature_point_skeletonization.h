@@ -242,7 +242,8 @@ public:
       {
         Point_set_skeletonization::internal::orient_normals<ConcurrencyTag>(
           m_points, m_positions, m_neighbors, m_options.number_of_geometry_neighbors(),
-          m_options.orientation_step(), m_options.max_orientation_points(), m_traits, estimation);
+          m_options.orientation_step(), m_options.max_orientation_points(), m_traits, fit_jets_alongside(),
+          estimation);
         m_stats.normals_flipped = estimation.flipped_globally;
       }
       else
@@ -256,7 +257,8 @@ public:
         : std::function<bool(double)>();
       if(!Point_set_skeletonization::internal::estimate_oriented_normals<ConcurrencyTag>(
            m_points, m_positions, m_neighbors, m_options.number_of_geometry_neighbors(),
-           m_options.orientation_step(), m_options.max_orientation_points(), m_traits, forward, estimation))
+           m_options.orientation_step(), m_options.max_orientation_points(), m_traits, forward,
+           fit_jets_alongside(), estimation))
         throw Point_set_skeletonization::Cancelled();
       m_stats.normals_flipped = estimation.flipped_globally;
     }
@@ -278,7 +280,8 @@ public:
     begin_stage("features");
     Point_set_skeletonization::internal::compute_mean_curvatures<ConcurrencyTag>(
       m_points, m_normals, m_oriented, m_neighbors, m_options.number_of_geometry_neighbors(), m_traits,
-      m_curvature, m_curvature_valid);
+      m_jet_prefits, m_curvature, m_curvature_valid);
+    m_jet_prefits = Jet_prefits();
     m_features = Point_set_skeletonization::internal::find_hybrid_feature_points<ConcurrencyTag>(
       m_positions, m_frame, m_curvature, m_curvature_valid, m_oriented, m_neighbors,
       m_options.number_of_neighbors());
@@ -805,8 +808,24 @@ private:
              ? m_optimized_normals : m_normals;
   }
 
+  // With the parallel tag, the jet fits of the curvature stage run while CGAL's minimum
+  // spanning tree, which is sequential, orients the normals: they need no normal where no
+  // neighbour is dropped (internal::compute_mean_curvatures). Their time counts in the
+  // normals stage.
+  std::function<void()> fit_jets_alongside()
+  {
+    m_jet_prefits = Jet_prefits();
+    if(!std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value) return std::function<void()>();
+    return [this]
+    {
+      Point_set_skeletonization::internal::fit_jets_on_full_patches<ConcurrencyTag>(
+        m_points, m_neighbors, m_options.number_of_geometry_neighbors(), m_jet_prefits);
+    };
+  }
+
   void reset()
   {
+    m_jet_prefits = Jet_prefits();
     m_stage = Stage_none;
     m_surface_fallback = false;
     m_stats = Statistics();
@@ -987,6 +1006,8 @@ private:
 
   std::vector<Vec3> m_normals;
   std::vector<char> m_oriented;
+  typedef Point_set_skeletonization::internal::Full_patch_jet_fits<Geom_traits> Jet_prefits;
+  Jet_prefits m_jet_prefits;             // from the normals stage to the features stage only
   std::vector<double> m_curvature;
   std::vector<char> m_curvature_valid;
   Point_set_skeletonization::internal::Hybrid_feature_points m_features;

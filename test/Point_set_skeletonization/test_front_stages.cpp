@@ -166,6 +166,59 @@ TEST_CASE("Sphere: mean curvature -1/R and outward normals", "[features][normals
   CHECK(double(outward) >= 0.995 * double(points.size()));
 }
 
+TEST_CASE("Jet fits made before the orientation give the curvatures of fits made after it", "[features]")
+{
+  // A flat ellipsoid, thinner than a neighbourhood at its rim: there, patches drop the
+  // neighbours of the other sheet and must be fitted again; elsewhere the early fit is taken,
+  // with the sign of the oriented normal.
+  const double c = 0.15;
+  const Sample unit = sphere(6000, 1.);
+  Sample s;
+  for(std::size_t i = 0; i < unit.points.size(); ++i)
+  {
+    const V& p = unit.points[i];
+    s.points.push_back(V(p[0], p[1], c * p[2]));
+    s.normals.push_back(V(p[0], p[1], p[2] / c).normalized());
+  }
+  Analytic_setup setup(s);
+  for(std::size_t i = 0; i < setup.oriented.size(); i += 97) setup.oriented[i] = 0;
+  const std::size_t k_geom = 18;
+  const PSSI::Neighbor_lists neighbors = setup.neighbor_lists(k_geom - 1);
+
+  PSSI::Full_patch_jet_fits<K> none, prefits;
+#ifdef CGAL_LINKED_WITH_TBB
+  PSSI::fit_jets_on_full_patches<CGAL::Parallel_tag>(setup.points, neighbors, k_geom, prefits);
+#else
+  PSSI::fit_jets_on_full_patches<CGAL::Sequential_tag>(setup.points, neighbors, k_geom, prefits);
+#endif
+  REQUIRE(prefits.h.size() == setup.points.size());
+  std::vector<double> after, early;
+  std::vector<char> after_valid, early_valid;
+  PSSI::compute_mean_curvatures<CGAL::Sequential_tag>(setup.points, setup.normals, setup.oriented, neighbors, k_geom,
+                                                      K(), none, after, after_valid);
+  PSSI::compute_mean_curvatures<CGAL::Sequential_tag>(setup.points, setup.normals, setup.oriented, neighbors, k_geom,
+                                                      K(), prefits, early, early_valid);
+  CHECK(early == after);
+  CHECK(early_valid == after_valid);
+
+  // both branches occur, and the early fits taken have normals of both signs
+  std::size_t dropping = 0, opposed = 0, aligned = 0;
+  for(std::size_t i = 0; i < setup.points.size(); ++i)
+  {
+    if(!setup.oriented[i]) continue;
+    const std::size_t* nb = neighbors.begin(i);
+    if(std::any_of(nb, nb + k_geom - 1, [&](std::size_t q)
+                   { return !setup.oriented[q] || setup.normals[q].dot(setup.normals[i]) <= 0; }))
+      ++dropping;
+    else if(to_v(prefits.normal[i]).dot(setup.normals[i]) < 0) ++opposed;
+    else ++aligned;
+  }
+  CAPTURE(dropping, opposed, aligned);
+  CHECK(dropping > 100);
+  CHECK(opposed > 100);
+  CHECK(aligned > 100);
+}
+
 TEST_CASE("Ellipsoid: the curvature extremes include the tips", "[features]")
 {
   Sample s = sphere(20000, 1.);
@@ -646,6 +699,11 @@ TEST_CASE("Sequential and parallel runs, kernels and ranges give the same centro
   parallel.shift_feature_points();
   REQUIRE(parallel.number_of_centroids() == reference.size());
   for(std::size_t c = 0; c < reference.size(); ++c) CHECK(to_v(parallel.centroid(c)) == reference[c]);
+  // the parallel run fits its jets while the normals are oriented (fit_jets_alongside)
+  std::size_t same_curvature = 0;
+  for(std::size_t i = 0; i < points.size(); ++i)
+    if(parallel.mean_curvature(i) == sequential.mean_curvature(i)) ++same_curvature;
+  CHECK(same_curvature == points.size());
 
   typedef CGAL::Simple_cartesian<double> SC;
   std::vector<SC::Point_3> sc_points;

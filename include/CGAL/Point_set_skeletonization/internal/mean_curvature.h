@@ -19,6 +19,7 @@
 #include <CGAL/Point_set_skeletonization/internal/conversions.h>
 #include <CGAL/Monge_via_jet_fitting.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -26,39 +27,102 @@ namespace CGAL {
 namespace Point_set_skeletonization {
 namespace internal {
 
+// Jet fits made before the normals are oriented, on the full patch of each point (the point
+// and its `k_geom - 1` nearest neighbours): the patch that compute_mean_curvatures fits
+// wherever no neighbour is dropped, which is nearly everywhere. `h` is the mean curvature
+// with respect to the fit's own normal `normal`.
+template <class GT>
+struct Full_patch_jet_fits
+{
+  std::vector<double> h;
+  std::vector<typename GT::Vector_3> normal;
+  bool empty() const { return h.empty(); }
+};
+
+inline std::size_t patch_neighbor_count(const Neighbor_lists& neighbors, std::size_t k_geom)
+{
+  return (std::min)(k_geom - 1, neighbors.k);
+}
+
+// Mean curvature of the jet fit of `patch` (degree 2, Monge degree 2), with respect to the
+// fit's normal; the fit's normal is written to `normal`.
+template <class GT, class Iterator>
+double fit_jet(Iterator first, Iterator last, typename GT::Vector_3& normal)
+{
+  typedef CGAL::Monge_via_jet_fitting<GT> Monge_fitting;
+  Monge_fitting fitting;
+  const typename Monge_fitting::Monge_form form = fitting(first, last, 2, 2);
+  normal = form.normal_direction();
+  return 0.5 * (CGAL::to_double(form.principal_curvatures(0)) + CGAL::to_double(form.principal_curvatures(1)));
+}
+
+// Fills `fits` for every point. It needs no normal, so it can run while the normals are
+// being oriented (Hybrid_feature_point_skeletonization runs it alongside CGAL's sequential
+// minimum spanning tree).
+template <class ConcurrencyTag, class GT>
+void fit_jets_on_full_patches(const std::vector<typename GT::Point_3>& points, const Neighbor_lists& neighbors,
+                              std::size_t k_geom, Full_patch_jet_fits<GT>& fits)
+{
+  const std::size_t n = points.size();
+  const std::size_t used = patch_neighbor_count(neighbors, k_geom);
+  fits.h.clear();
+  fits.normal.clear();
+  if(used + 1 < 6) return; // too few points for any fit: no prefit
+  fits.h.assign(n, 0.);
+  fits.normal.assign(n, typename GT::Vector_3(0, 0, 0));
+  parallel_for<ConcurrencyTag>(n, [&](std::size_t i)
+  {
+    thread_local std::vector<typename GT::Point_3> patch;
+    patch.clear();
+    patch.push_back(points[i]);
+    const std::size_t* nb = neighbors.begin(i);
+    for(std::size_t j = 0; j < used; ++j) patch.push_back(points[nb[j]]);
+    fits.h[i] = fit_jet<GT>(patch.begin(), patch.end(), fits.normal[i]);
+  });
+}
+
 // `neighbors` holds at least `k_geom - 1` neighbours per point. Points whose fit is not
-// possible (unoriented, or fewer than 6 same-sheet points) get H = 0 and valid = 0.
+// possible (unoriented, or fewer than 6 same-sheet points) get H = 0 and valid = 0. Where
+// `prefits` is not empty (fit_jets_on_full_patches) and no neighbour is dropped, its fit is
+// taken instead of fitting again: the same patch in the same order gives the same numbers.
 template <class ConcurrencyTag, class GT>
 void compute_mean_curvatures(const std::vector<typename GT::Point_3>& points,
                              const std::vector<Vec3>& normals,
                              const std::vector<char>& oriented,
                              const Neighbor_lists& neighbors, std::size_t k_geom,
-                             const GT& traits,
+                             const GT& traits, const Full_patch_jet_fits<GT>& prefits,
                              std::vector<double>& curvature, std::vector<char>& valid)
 {
-  typedef CGAL::Monge_via_jet_fitting<GT> Monge_fitting;
   const std::size_t n = points.size();
-  const std::size_t used = (std::min)(k_geom - 1, neighbors.k);
+  const std::size_t used = patch_neighbor_count(neighbors, k_geom);
   curvature.assign(n, 0.);
   valid.assign(n, 0);
   parallel_for<ConcurrencyTag>(n, [&](std::size_t i)
   {
     if(!oriented[i]) return;
-    std::vector<typename GT::Point_3> patch;
-    patch.reserve(used + 1);
-    patch.push_back(points[i]);
+    // neighbours on the other sheet of a thin part would spoil the fit
     const std::size_t* nb = neighbors.begin(i);
-    for(std::size_t j = 0; j < used; ++j)
+    auto same_sheet = [&](std::size_t j) { return oriented[j] && normals[j].dot(normals[i]) > 0; };
+    double h = 0;
+    typename GT::Vector_3 fit_normal;
+    if(!prefits.empty() && std::all_of(nb, nb + used, same_sheet))
     {
-      // neighbours on the other sheet of a thin part would spoil the fit
-      if(oriented[nb[j]] && normals[nb[j]].dot(normals[i]) > 0) patch.push_back(points[nb[j]]);
+      h = prefits.h[i];
+      fit_normal = prefits.normal[i];
     }
-    if(patch.size() < 6) return;
-    Monge_fitting fitting;
-    typename Monge_fitting::Monge_form form = fitting(patch.begin(), patch.end(), 2, 2);
-    form.comply_wrt_given_normal(to_vector(traits, normals[i]));
-    const double h = 0.5 * (CGAL::to_double(form.principal_curvatures(0)) +
-                            CGAL::to_double(form.principal_curvatures(1)));
+    else
+    {
+      thread_local std::vector<typename GT::Point_3> patch;
+      patch.clear();
+      patch.push_back(points[i]);
+      for(std::size_t j = 0; j < used; ++j)
+        if(same_sheet(nb[j])) patch.push_back(points[nb[j]]);
+      if(patch.size() < 6) return;
+      h = fit_jet<GT>(patch.begin(), patch.end(), fit_normal);
+    }
+    // the sign CGAL's Monge_form::comply_wrt_given_normal() gives: it swaps the two
+    // principal curvatures and negates them, which negates their mean exactly
+    if(to_vector(traits, normals[i]) * fit_normal < 0) h = -h;
     if(!std::isfinite(h)) return;
     curvature[i] = h;
     valid[i] = 1;

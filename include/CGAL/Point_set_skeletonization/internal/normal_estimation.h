@@ -122,11 +122,12 @@ inline std::vector<std::size_t> orientation_subset(std::size_t n, std::size_t st
 // Orients `normals` (unit or zero) consistently with CGAL's minimum spanning tree, each
 // object by its own tree, then each object outwards. The trees orient the points of
 // orientation_subset(), and the others are oriented in waves from them
-// (propagate_orientation).
+// (propagate_orientation). The trees are sequential code: with the parallel tag,
+// `alongside` (if set) runs at the same time on the other cores.
 template <class ConcurrencyTag, class GT>
 void orient_normals(const std::vector<typename GT::Point_3>& points, const std::vector<Vec3>& positions,
                     const Neighbor_lists& neighbors, std::size_t k_geom, std::size_t step, std::size_t max_points,
-                    const GT& traits, Normal_estimation_result& result)
+                    const GT& traits, const std::function<void()>& alongside, Normal_estimation_result& result)
 {
   typedef typename GT::Vector_3 Vector;
   const std::size_t n = points.size();
@@ -141,15 +142,18 @@ void orient_normals(const std::vector<typename GT::Point_3>& points, const std::
   // oriented by another tree, one object after the other. mst_orient_normals reorders the
   // range it gets: it gets index vectors, and the maps keyed by index keep the results.
   std::vector<std::vector<std::size_t> > components;
-  std::vector<std::size_t> remaining = subset;
-  while(remaining.size() > k_geom)
+  run_concurrently<ConcurrencyTag>([&]
   {
-    std::vector<std::size_t> indices = remaining;
-    const auto first_unoriented = CGAL::mst_orient_normals(indices, static_cast<unsigned int>(k_geom), np);
-    if(first_unoriented == indices.begin()) break;
-    components.emplace_back(indices.begin(), first_unoriented);
-    remaining.assign(first_unoriented, indices.end());
-  }
+    std::vector<std::size_t> remaining = subset;
+    while(remaining.size() > k_geom)
+    {
+      std::vector<std::size_t> indices = remaining;
+      const auto first_unoriented = CGAL::mst_orient_normals(indices, static_cast<unsigned int>(k_geom), np);
+      if(first_unoriented == indices.begin()) break;
+      components.emplace_back(indices.begin(), first_unoriented);
+      remaining.assign(first_unoriented, indices.end());
+    }
+  }, [&] { if(alongside) alongside(); });
 
   result.oriented.assign(n, 0);
   for(const auto& component : components)
@@ -181,14 +185,15 @@ void orient_normals(const std::vector<typename GT::Point_3>& points, const std::
   result.unoriented_count = std::size_t(std::count(result.oriented.begin(), result.oriented.end(), 0));
 }
 
-// PCA normals, then orient_normals. `callback` follows CGAL's convention: it returns false
-// to stop; the estimation then returns false and the result must not be used.
+// PCA normals, then orient_normals (with `alongside`). `callback` follows CGAL's convention:
+// it returns false to stop; the estimation then returns false and the result must not be
+// used.
 template <class ConcurrencyTag, class GT>
 bool estimate_oriented_normals(const std::vector<typename GT::Point_3>& points,
                                const std::vector<Vec3>& positions,
                                const Neighbor_lists& neighbors, std::size_t k_geom, std::size_t step,
                                std::size_t max_points, const GT& traits, const std::function<bool(double)>& callback,
-                               Normal_estimation_result& result)
+                               const std::function<void()>& alongside, Normal_estimation_result& result)
 {
   typedef typename GT::Vector_3 Vector;
   const std::size_t n = points.size();
@@ -206,7 +211,7 @@ bool estimate_oriented_normals(const std::vector<typename GT::Point_3>& points,
   if(!go_on) return false;
   result.normals.resize(n);
   for(std::size_t i = 0; i < n; ++i) result.normals[i] = to_vec3(traits, normals[i]);
-  orient_normals<ConcurrencyTag>(points, positions, neighbors, k_geom, step, max_points, traits, result);
+  orient_normals<ConcurrencyTag>(points, positions, neighbors, k_geom, step, max_points, traits, alongside, result);
   return true;
 }
 

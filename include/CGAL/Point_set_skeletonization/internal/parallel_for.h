@@ -23,6 +23,7 @@
 #include <type_traits>
 
 #ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/task_group.h>
 #include <tbb/parallel_sort.h>
 #endif
 
@@ -53,6 +54,27 @@ void sort_totally(Iterator first, Iterator last, const Less& less)
   }
 #endif
   std::sort(first, last, less);
+}
+
+// Runs `f` and `g`, at the same time with the parallel tag, one after the other otherwise.
+// `f` runs on the calling thread (whose allocator arena the rest of the run uses); `g` on
+// the others, and a parallel loop inside `g` takes the calling thread too once `f` is done.
+template <class ConcurrencyTag, class F, class G>
+void run_concurrently(const F& f, const G& g)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  if(std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value)
+  {
+    tbb::task_group others;
+    others.run([&] { g(); });
+    try { f(); }
+    catch(...) { others.wait(); throw; }
+    others.wait();
+    return;
+  }
+#endif
+  f();
+  g();
 }
 
 } // namespace internal
