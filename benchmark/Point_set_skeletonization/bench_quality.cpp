@@ -282,7 +282,9 @@ int main(int argc, char** argv)
           "same model, and both skeletons' centredness is measured on the same sampled points. Topology is the raw "
           "C/E/J/L of the graph (every vertex of degree ≥ 3 is a junction); genus is that of the closed mesh "
           "(V − E + F), \"open\" for meshes with a boundary; \"L ≠ genus\" marks a skeleton whose independent cycles differ from it "
-          "(`elephant.off` has three tiny handles that the visible shape does not show).\n\n";
+          "(`elephant.off` has three tiny handles that the visible shape does not show). Our columns are the same in every "
+          "run; MCF's V/E, topology and centredness vary from run to run (214 to 248 vertices on knot.off over five runs of the same build), "
+          "so compare them loosely.\n\n";
     print_row(md, {"model", "kind (genus)", "points", "ours: time (s)", "V/E", "C/E/J/L", "centredness",
                    "MCF: time (s)", "V/E", "C/E/J/L", "centredness"});
     print_row(md, {"---", "---", "---:", "---:", "---:", "---", "---:", "---:", "---:", "---", "---:"});
