@@ -645,17 +645,25 @@ Spectral_clustering_result cluster_centroids_spectrally(const std::vector<Vec3>&
 
     if(settings.reading == Tensor_reading::Slices)
     {
+      // The slices are independent, and each eigensolver is sequential: they run as tasks.
+      std::vector<Eigen::VectorXd> slice_values(3);
+      std::vector<char> built(3, 0), fallback(3, 0);
+      run_tasks<ConcurrencyTag>(3, [&](std::size_t t)
+      {
+        if(!(settings.weights[t] > 0)) return;
+        Eigen::MatrixXd L;
+        if(!build_slice(int(t), L)) return;
+        fallback[t] = h::top_eigenpairs(L, p, slice_values[t], slice_vectors[t]);
+        built[t] = 1;
+      });
       struct Pooled { double value; int slice; Eigen::Index index; };
       std::vector<Pooled> pooled;
       for(int t = 0; t < 3; ++t)
       {
+        if(!built[t]) continue;
+        if(fallback[t]) result.dense_fallback = true;
+        const Eigen::VectorXd& values = slice_values[t];
         const double w = settings.weights[t];
-        if(!(w > 0)) continue;
-        Eigen::MatrixXd L;
-        if(!build_slice(t, L)) continue;
-        Eigen::VectorXd values;
-        if(h::top_eigenpairs(L, p, values, slice_vectors[t])) result.dense_fallback = true;
-        L.resize(0, 0);
         const double first = values[0];
         // Slices 2 and 3 lose their trivial pair: it duplicates slice 1's trivial direction.
         for(Eigen::Index i = (t == 0 ? 0 : 1); i < values.size(); ++i)
