@@ -210,7 +210,13 @@ private:
   double m_tolerance;
   Vec3 m_constraints[3];
   int m_count = 0;
-  std::vector<Entry> m_queue;
+  // the queue lives with the thread: no allocation per scan (run() is not reentrant)
+  static std::vector<Entry>& thread_queue()
+  {
+    thread_local std::vector<Entry> queue;
+    return queue;
+  }
+  std::vector<Entry>& m_queue = thread_queue();
 };
 
 // The points grouped by the direction of their normal (a cube map of 3 x 3 cells per face),
@@ -363,7 +369,7 @@ public:
     const Vec3& pf = m_positions[f];
     std::size_t best = no_index;
     double best_distance = (std::numeric_limits<double>::max)();
-    std::vector<std::size_t> hits;
+    thread_local std::vector<std::size_t> hits;  // no allocation per ray
     for(double t = 0.5 * h; t <= t_max && t <= best_distance + h;)
     {
       const Vec3 sample = pf - t * nf;
@@ -491,7 +497,7 @@ Relevant_point_result compute_relevant_points(const Neighbor_search<GT>& search,
     if(bounded)
     {
       const Vec3& p = positions[features[i]];
-      std::vector<std::size_t> nb;
+      thread_local std::vector<std::size_t> nb;
       on_ray_search->k_nearest(Local_kernel::Point_3(p[0], p[1], p[2]), settings.reference_neighbors, nb);
       double mean = 0;
       for(std::size_t q : nb) mean += result.pairs[on_ray[q]].length;
