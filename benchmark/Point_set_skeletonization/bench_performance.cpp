@@ -74,7 +74,8 @@ const char* const child_flag = "--internal-child-run";
 const std::set<std::string> per_point_stages = {"input", "normals", "features", "normal optimization",
                                                 "relevant points", "correspondence"};
 // The stages that wrap reused CGAL code: PCA normals + MST orientation ("normals") and jet
-// fitting ("features", which also holds our cheap extremum search).
+// fitting ("features", which also holds our cheap extremum search). With the parallel tag
+// most jet fits run during "normals", alongside the MST.
 const std::set<std::string> cgal_stages = {"normals", "features"};
 
 // ---------------------------------------------------------------------------------------------
@@ -639,7 +640,7 @@ void write_markdown(std::ostream& out, const Options& options, const Results& re
   out << "\n\"CGAL stages\" are the stages `normals` (PCA + MST orientation) and `features` (jet fitting, "
       << "plus our extremum search); \"our stages\" is the rest of the wall time. With the parallel tag, "
       << "the jet fits run alongside CGAL's sequential MST and count in `normals`; `features` then only "
-      << "refits the patches that lose neighbours of another sheet, so compare `normals` + `features`. "
+      << "refits the patches that lose a neighbour (another sheet, or no oriented normal), so compare `normals` + `features`. "
       << "\"per-point stages\" are " ;
   {
     bool first = true;
@@ -774,9 +775,8 @@ void write_markdown(std::ostream& out, const Options& options, const Results& re
         first = false;
       }
       // the parallel run fits the jets of `features` during `normals`
-      const std::set<std::string> jets_stages{"normals", "features"};
-      if(p->sum_of(jets_stages) > 0)
-        out << "; normals + features " << fixed(s->sum_of(jets_stages) / p->sum_of(jets_stages), 2) << "×";
+      if(p->sum_of(cgal_stages) > 0)
+        out << "; normals + features " << fixed(s->sum_of(cgal_stages) / p->sum_of(cgal_stages), 2) << "×";
       out << ")\n";
     }
   out << "\n";

@@ -13,9 +13,11 @@
 #include "test_support.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -172,6 +174,7 @@ TEST_CASE("Jet fits made before the orientation give the curvatures of fits made
   // neighbours of the other sheet and must be fitted again; elsewhere the early fit is taken,
   // with the sign of the oriented normal.
   const double c = 0.15;
+  const std::size_t no_point = std::size_t(-1);
   const Sample unit = sphere(6000, 1.);
   Sample s;
   for(std::size_t i = 0; i < unit.points.size(); ++i)
@@ -201,22 +204,67 @@ TEST_CASE("Jet fits made before the orientation give the curvatures of fits made
   CHECK(early == after);
   CHECK(early_valid == after_valid);
 
-  // both branches occur, and the early fits taken have normals of both signs
-  std::size_t dropping = 0, opposed = 0, aligned = 0;
+  // both branches occur: patches that lose a neighbour of the other sheet (not only one
+  // without an oriented normal), and early fits taken with normals of both signs
+  std::size_t other_sheet = 0, unoriented_only = 0, opposed = 0, aligned = 0;
+  std::size_t an_opposed = no_point, an_aligned = no_point;
   for(std::size_t i = 0; i < setup.points.size(); ++i)
   {
     if(!setup.oriented[i]) continue;
     const std::size_t* nb = neighbors.begin(i);
-    if(std::any_of(nb, nb + k_geom - 1, [&](std::size_t q)
-                   { return !setup.oriented[q] || setup.normals[q].dot(setup.normals[i]) <= 0; }))
-      ++dropping;
-    else if(to_v(prefits.normal[i]).dot(setup.normals[i]) < 0) ++opposed;
-    else ++aligned;
+    const bool sheet = std::any_of(nb, nb + k_geom - 1, [&](std::size_t q)
+                                   { return setup.oriented[q] && setup.normals[q].dot(setup.normals[i]) <= 0; });
+    const bool unoriented = std::any_of(nb, nb + k_geom - 1, [&](std::size_t q) { return !setup.oriented[q]; });
+    if(sheet) ++other_sheet;
+    else if(unoriented) ++unoriented_only;
+    else if(to_v(prefits.normal[i]).dot(setup.normals[i]) < 0) { ++opposed; an_opposed = i; }
+    else { ++aligned; an_aligned = i; }
   }
-  CAPTURE(dropping, opposed, aligned);
-  CHECK(dropping > 100);
+  CAPTURE(other_sheet, unoriented_only, opposed, aligned);
+  CHECK(other_sheet > 100);
   CHECK(opposed > 100);
   CHECK(aligned > 100);
+
+  // the early fits are really taken: a changed early fit changes the curvature, with its sign
+  REQUIRE(an_opposed != no_point);
+  REQUIRE(an_aligned != no_point);
+  PSSI::Full_patch_jet_fits<K> changed = prefits;
+  changed.h[an_opposed] += 1;
+  changed.h[an_aligned] += 1;
+  std::vector<double> from_changed;
+  std::vector<char> changed_valid;
+  PSSI::compute_mean_curvatures<CGAL::Sequential_tag>(setup.points, setup.normals, setup.oriented, neighbors, k_geom,
+                                                      K(), changed, from_changed, changed_valid);
+  CHECK(from_changed[an_aligned] == Approx(after[an_aligned] + 1));
+  CHECK(from_changed[an_opposed] == Approx(after[an_opposed] - 1));
+}
+
+namespace {
+
+template <class Tag>
+void check_concurrency_helpers()
+{
+  std::atomic<int> count{0};
+  PSSI::run_concurrently<Tag>([&] { ++count; },
+                              [&] { PSSI::parallel_for<Tag>(1000, [&](std::size_t) { ++count; }); });
+  CHECK(count == 1001);
+  CHECK_THROWS_AS(PSSI::run_concurrently<Tag>([] { throw std::runtime_error("f"); }, [] {}), std::runtime_error);
+  CHECK_THROWS_AS(PSSI::run_concurrently<Tag>([] {}, [] { throw std::runtime_error("g"); }), std::runtime_error);
+  std::vector<int> runs(3, 0);
+  PSSI::run_tasks<Tag>(3, [&](std::size_t i) { ++runs[i]; });
+  CHECK(runs == std::vector<int>(3, 1));
+  CHECK_THROWS_AS(PSSI::run_tasks<Tag>(3, [](std::size_t i) { if(i == 1) throw std::runtime_error("task"); }),
+                  std::runtime_error);
+}
+
+} // namespace
+
+TEST_CASE("run_concurrently and run_tasks run everything once and pass exceptions on", "[parallel]")
+{
+  check_concurrency_helpers<CGAL::Sequential_tag>();
+#ifdef CGAL_LINKED_WITH_TBB
+  check_concurrency_helpers<CGAL::Parallel_tag>();
+#endif
 }
 
 TEST_CASE("Ellipsoid: the curvature extremes include the tips", "[features]")

@@ -316,7 +316,9 @@ public:
 
   /// the largest number m_max of centroids clustered directly.
   /// Beyond it, the spectral clustering runs on a farthest-point subsample of this size, and every
-  /// other centroid takes the label of its nearest sample. Not in the paper.
+  /// other centroid takes the label of its nearest sample. Not in the paper. Memory: each of
+  /// the three affinity matrices takes 8 m_max^2 bytes (72 MB at 3000), and with the parallel
+  /// tag up to three exist at once.
   /// %Default: 3000. Range: at least 10.
   std::size_t max_spectral_points() const { return m_m_max; }
   /// sets `max_spectral_points()` and returns `*this`. \pre `v >= 10`

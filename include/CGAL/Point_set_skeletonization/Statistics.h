@@ -89,7 +89,9 @@ struct Statistics
   std::size_t objects = 0;               ///< objects (components of the points at the sampling scale) with a skeleton
   /// @}
 
-  /// wall-clock seconds per stage, in the order the stages ran
+  /// wall-clock seconds per stage, in the order the stages ran. With the parallel tag, most
+  /// jet fits of the curvature (`features`) run during `normals`, alongside the sequential
+  /// minimum spanning tree, and count there.
   std::vector<std::pair<std::string, double> > stage_seconds;
 };
 

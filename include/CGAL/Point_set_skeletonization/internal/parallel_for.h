@@ -68,7 +68,7 @@ void run_concurrently(const F& f, const G& g)
     tbb::task_group others;
     others.run([&] { g(); });
     try { f(); }
-    catch(...) { others.wait(); throw; }
+    catch(...) { others.cancel(); others.wait(); throw; }
     others.wait();
     return;
   }

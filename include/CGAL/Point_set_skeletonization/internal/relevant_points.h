@@ -108,6 +108,9 @@ public:
     for(int a = 0; a < 3; ++a)
       if(facets[a] != 0) m_constraints[m_count++] = double(facets[a]) * frame.axes.col(a);
   }
+  // a copy would share the queue of the thread that made the original
+  Orthant_scan(const Orthant_scan&) = delete;
+  Orthant_scan& operator=(const Orthant_scan&) = delete;
 
   template <class Filter, class Visitor>
   void run(const Tree& tree, double max_squared_distance, const Filter& filter, const Visitor& visit)
@@ -210,7 +213,8 @@ private:
   double m_tolerance;
   Vec3 m_constraints[3];
   int m_count = 0;
-  // the queue lives with the thread: no allocation per scan (run() is not reentrant)
+  // the queue lives with the thread: no allocation per scan (run() is not reentrant, and
+  // the filter and the visitor start no scan); it keeps its largest size
   static std::vector<Entry>& thread_queue()
   {
     thread_local std::vector<Entry> queue;
