@@ -785,6 +785,38 @@ TEST_CASE("Sequential and parallel runs, kernels and ranges give the same centro
   CHECK(axis_error(reference, arms, 1).mean < 0.1);
 }
 
+TEST_CASE("Input normals of random sign: oriented again, the same curvatures with both tags", "[features][generic]")
+{
+  const Sample s = capsule_union(y_arms(1, 5, 4, 3), 8000);
+  typedef std::pair<K::Point_3, K::Vector_3> Point_with_normal;
+  std::vector<Point_with_normal> with_normals;
+  for(std::size_t i = 0; i < s.points.size(); ++i)
+  {
+    const double sign = (i % 3 == 0) ? -1. : 1.;
+    with_normals.emplace_back(K::Point_3(s.points[i][0], s.points[i][1], s.points[i][2]),
+                              K::Vector_3(sign * s.normals[i][0], sign * s.normals[i][1], sign * s.normals[i][2]));
+  }
+  typedef CGAL::First_of_pair_property_map<Point_with_normal> Point_map;
+  CGAL::Hybrid_feature_point_skeletonization<std::vector<Point_with_normal>, K, Point_map, CGAL::Sequential_tag>
+    sequential(with_normals, Point_map());
+  CGAL::Hybrid_feature_point_skeletonization<std::vector<Point_with_normal>, K, Point_map> parallel(with_normals, Point_map());
+  sequential.set_input_normals(CGAL::Second_of_pair_property_map<Point_with_normal>());
+  parallel.set_input_normals(CGAL::Second_of_pair_property_map<Point_with_normal>());
+  sequential.compute_hybrid_feature_points();
+  parallel.compute_hybrid_feature_points();
+  CHECK(sequential.statistics().input_normals_reoriented);
+  CHECK(parallel.statistics().input_normals_reoriented);
+  std::size_t same = 0, outward = 0;
+  for(std::size_t i = 0; i < with_normals.size(); ++i)
+  {
+    if(parallel.mean_curvature(i) == sequential.mean_curvature(i)) ++same;
+    if(to_v(parallel.normal(i)).dot(s.normals[i]) > 0.9) ++outward;
+  }
+  CHECK(same == with_normals.size());
+  CHECK(double(outward) >= 0.99 * double(with_normals.size()));
+  CHECK(parallel.number_of_feature_points() == sequential.number_of_feature_points());
+}
+
 TEST_CASE("Bad input gives a clear exception", "[input]")
 {
   auto code_of = [](const Points& points) -> int
