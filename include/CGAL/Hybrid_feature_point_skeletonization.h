@@ -814,8 +814,7 @@ private:
   // normals stage.
   std::function<void()> fit_jets_alongside()
   {
-    m_jet_prefits = Jet_prefits();
-    if(!std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value) return std::function<void()>();
+    if(!Point_set_skeletonization::internal::runs_in_parallel<ConcurrencyTag>()) return std::function<void()>();
     return [this]
     {
       Point_set_skeletonization::internal::fit_jets_on_full_patches<ConcurrencyTag>(

@@ -33,6 +33,23 @@ namespace {
 V to_v(const K::Point_3& p) { return V(p.x(), p.y(), p.z()); }
 V to_v(const K::Vector_3& p) { return V(p.x(), p.y(), p.z()); }
 
+typedef std::pair<K::Point_3, K::Vector_3> Point_with_normal;
+typedef CGAL::First_of_pair_property_map<Point_with_normal> Point_of_pair;
+typedef CGAL::Second_of_pair_property_map<Point_with_normal> Normal_of_pair;
+
+// the sample's points with its normals, the normal of every `flip_every`-th point reversed
+std::vector<Point_with_normal> with_normals_of(const Sample& s, std::size_t flip_every = 0)
+{
+  std::vector<Point_with_normal> out;
+  for(std::size_t i = 0; i < s.points.size(); ++i)
+  {
+    const double sign = (flip_every > 0 && i % flip_every == 0) ? -1. : 1.;
+    out.emplace_back(K::Point_3(s.points[i][0], s.points[i][1], s.points[i][2]),
+                     K::Vector_3(sign * s.normals[i][0], sign * s.normals[i][1], sign * s.normals[i][2]));
+  }
+  return out;
+}
+
 std::vector<V> centroids_of(const Skeletonization& sk)
 {
   std::vector<V> c;
@@ -772,13 +789,9 @@ TEST_CASE("Sequential and parallel runs, kernels and ranges give the same centro
   REQUIRE(ps.number_of_centroids() == reference.size());
   for(std::size_t c = 0; c < reference.size(); ++c) CHECK(to_v(ps.centroid(c)) == reference[c]);
 
-  typedef std::pair<K::Point_3, K::Vector_3> Point_with_normal;
-  std::vector<Point_with_normal> with_normals;
-  for(std::size_t i = 0; i < points.size(); ++i)
-    with_normals.emplace_back(points[i], K::Vector_3(s.normals[i][0], s.normals[i][1], s.normals[i][2]));
-  CGAL::Hybrid_feature_point_skeletonization<std::vector<Point_with_normal>, K, CGAL::First_of_pair_property_map<Point_with_normal> >
-    given(with_normals, CGAL::First_of_pair_property_map<Point_with_normal>());
-  given.set_input_normals(CGAL::Second_of_pair_property_map<Point_with_normal>());
+  const std::vector<Point_with_normal> with_normals = with_normals_of(s);
+  CGAL::Hybrid_feature_point_skeletonization<std::vector<Point_with_normal>, K, Point_of_pair> given(with_normals, Point_of_pair());
+  given.set_input_normals(Normal_of_pair());
   given.shift_feature_points();
   CHECK(given.statistics().normals_from_input);
   CHECK(given.number_of_centroids() > 100);
@@ -788,20 +801,12 @@ TEST_CASE("Sequential and parallel runs, kernels and ranges give the same centro
 TEST_CASE("Input normals of random sign: oriented again, the same curvatures with both tags", "[features][generic]")
 {
   const Sample s = capsule_union(y_arms(1, 5, 4, 3), 8000);
-  typedef std::pair<K::Point_3, K::Vector_3> Point_with_normal;
-  std::vector<Point_with_normal> with_normals;
-  for(std::size_t i = 0; i < s.points.size(); ++i)
-  {
-    const double sign = (i % 3 == 0) ? -1. : 1.;
-    with_normals.emplace_back(K::Point_3(s.points[i][0], s.points[i][1], s.points[i][2]),
-                              K::Vector_3(sign * s.normals[i][0], sign * s.normals[i][1], sign * s.normals[i][2]));
-  }
-  typedef CGAL::First_of_pair_property_map<Point_with_normal> Point_map;
-  CGAL::Hybrid_feature_point_skeletonization<std::vector<Point_with_normal>, K, Point_map, CGAL::Sequential_tag>
-    sequential(with_normals, Point_map());
-  CGAL::Hybrid_feature_point_skeletonization<std::vector<Point_with_normal>, K, Point_map> parallel(with_normals, Point_map());
-  sequential.set_input_normals(CGAL::Second_of_pair_property_map<Point_with_normal>());
-  parallel.set_input_normals(CGAL::Second_of_pair_property_map<Point_with_normal>());
+  const std::vector<Point_with_normal> with_normals = with_normals_of(s, 3);
+  CGAL::Hybrid_feature_point_skeletonization<std::vector<Point_with_normal>, K, Point_of_pair, CGAL::Sequential_tag>
+    sequential(with_normals, Point_of_pair());
+  CGAL::Hybrid_feature_point_skeletonization<std::vector<Point_with_normal>, K, Point_of_pair> parallel(with_normals, Point_of_pair());
+  sequential.set_input_normals(Normal_of_pair());
+  parallel.set_input_normals(Normal_of_pair());
   sequential.compute_hybrid_feature_points();
   parallel.compute_hybrid_feature_points();
   CHECK(sequential.statistics().input_normals_reoriented);

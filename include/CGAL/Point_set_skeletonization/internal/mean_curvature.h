@@ -44,16 +44,26 @@ inline std::size_t patch_neighbor_count(const Neighbor_lists& neighbors, std::si
   return (std::min)(k_geom - 1, neighbors.k);
 }
 
-// Mean curvature of the jet fit of `patch` (degree 2, Monge degree 2), with respect to the
-// fit's normal; the fit's normal is written to `normal`.
-template <class GT, class Iterator>
-double fit_jet(Iterator first, Iterator last, typename GT::Vector_3& normal)
+// The jet fit (degree 2, Monge degree 2) of point i and those of its `used` first
+// neighbours that `keep` accepts, in that order: writes the mean curvature with respect to
+// the fit's own normal to `h` and that normal to `normal`. Returns false (no fit) for fewer
+// than 6 points.
+template <class GT, class Keep>
+bool fit_jet(const std::vector<typename GT::Point_3>& points, std::size_t i, const std::size_t* nb,
+             std::size_t used, const Keep& keep, double& h, typename GT::Vector_3& normal)
 {
+  thread_local std::vector<typename GT::Point_3> patch;  // no allocation per point
+  patch.clear();
+  patch.push_back(points[i]);
+  for(std::size_t j = 0; j < used; ++j)
+    if(keep(nb[j])) patch.push_back(points[nb[j]]);
+  if(patch.size() < 6) return false;
   typedef CGAL::Monge_via_jet_fitting<GT> Monge_fitting;
   Monge_fitting fitting;
-  const typename Monge_fitting::Monge_form form = fitting(first, last, 2, 2);
+  const typename Monge_fitting::Monge_form form = fitting(patch.begin(), patch.end(), 2, 2);
   normal = form.normal_direction();
-  return 0.5 * (CGAL::to_double(form.principal_curvatures(0)) + CGAL::to_double(form.principal_curvatures(1)));
+  h = 0.5 * (CGAL::to_double(form.principal_curvatures(0)) + CGAL::to_double(form.principal_curvatures(1)));
+  return true;
 }
 
 // Fills `fits` for every point. It needs no normal, so it can run while the normals are
@@ -72,12 +82,7 @@ void fit_jets_on_full_patches(const std::vector<typename GT::Point_3>& points, c
   fits.normal.assign(n, typename GT::Vector_3(0, 0, 0));
   parallel_for<ConcurrencyTag>(n, [&](std::size_t i)
   {
-    thread_local std::vector<typename GT::Point_3> patch;
-    patch.clear();
-    patch.push_back(points[i]);
-    const std::size_t* nb = neighbors.begin(i);
-    for(std::size_t j = 0; j < used; ++j) patch.push_back(points[nb[j]]);
-    fits.h[i] = fit_jet<GT>(patch.begin(), patch.end(), fits.normal[i]);
+    fit_jet<GT>(points, i, neighbors.begin(i), used, [](std::size_t) { return true; }, fits.h[i], fits.normal[i]);
   });
 }
 
@@ -110,16 +115,8 @@ void compute_mean_curvatures(const std::vector<typename GT::Point_3>& points,
       h = prefits.h[i];
       fit_normal = prefits.normal[i];
     }
-    else
-    {
-      thread_local std::vector<typename GT::Point_3> patch;
-      patch.clear();
-      patch.push_back(points[i]);
-      for(std::size_t j = 0; j < used; ++j)
-        if(same_sheet(nb[j])) patch.push_back(points[nb[j]]);
-      if(patch.size() < 6) return;
-      h = fit_jet<GT>(patch.begin(), patch.end(), fit_normal);
-    }
+    else if(!fit_jet<GT>(points, i, nb, used, same_sheet, h, fit_normal))
+      return;
     // the sign CGAL's Monge_form::comply_wrt_given_normal() gives: it swaps the two
     // principal curvatures and negates them, which negates their mean exactly
     if(to_vector(traits, normals[i]) * fit_normal < 0) h = -h;

@@ -31,6 +31,17 @@ namespace CGAL {
 namespace Point_set_skeletonization {
 namespace internal {
 
+// whether the tag runs the helpers below on several threads (the parallel tag, with TBB)
+template <class ConcurrencyTag>
+constexpr bool runs_in_parallel()
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  return std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value;
+#else
+  return false;
+#endif
+}
+
 template <class ConcurrencyTag, class Function>
 void parallel_for(std::size_t n, const Function& f)
 {
@@ -47,7 +58,7 @@ template <class ConcurrencyTag, class Iterator, class Less>
 void sort_totally(Iterator first, Iterator last, const Less& less)
 {
 #ifdef CGAL_LINKED_WITH_TBB
-  if(std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value)
+  if(runs_in_parallel<ConcurrencyTag>())
   {
     tbb::parallel_sort(first, last, less);
     return;
@@ -63,7 +74,7 @@ template <class ConcurrencyTag, class F, class G>
 void run_concurrently(const F& f, const G& g)
 {
 #ifdef CGAL_LINKED_WITH_TBB
-  if(std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value)
+  if(runs_in_parallel<ConcurrencyTag>())
   {
     tbb::task_group others;
     others.run([&] { g(); });
@@ -83,7 +94,7 @@ template <class ConcurrencyTag, class Function>
 void run_tasks(std::size_t n, const Function& f)
 {
 #ifdef CGAL_LINKED_WITH_TBB
-  if(std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value)
+  if(runs_in_parallel<ConcurrencyTag>())
   {
     tbb::task_group tasks;
     for(std::size_t i = 0; i < n; ++i) tasks.run([&f, i] { f(i); });
