@@ -33,16 +33,19 @@
 #include <CGAL/Point_set_skeletonization/internal/tensor_spectral_clustering.h>
 #include <CGAL/Point_set_skeletonization/internal/region_growing_clustering.h>
 #include <CGAL/Point_set_skeletonization/internal/Skeleton_graph.h>
-#include <CGAL/Point_set_skeletonization/internal/Disjoint_sets.h>
 #include <CGAL/Point_set_skeletonization/internal/skeleton_graph_construction.h>
 #include <CGAL/Point_set_skeletonization/internal/skeleton_pruning.h>
 #include <CGAL/Point_set_skeletonization/internal/junction_merging.h>
 #include <CGAL/Point_set_skeletonization/internal/loop_closure.h>
 #include <CGAL/Point_set_skeletonization/internal/skeleton_smoothing.h>
+#include <CGAL/Point_set_skeletonization/internal/constants.h>
+#include <CGAL/Point_set_skeletonization/internal/input_preparation.h>
+#include <CGAL/Point_set_skeletonization/internal/objects.h>
+#include <CGAL/Point_set_skeletonization/internal/inside_test.h>
+#include <CGAL/Point_set_skeletonization/internal/correspondence.h>
 
 #include <CGAL/Default.h>
 #include <CGAL/Iterator_range.h>
-#include <CGAL/Simple_cartesian.h>
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/Real_timer.h>
 #include <CGAL/property_map.h>
@@ -57,12 +60,9 @@
 #include <functional>
 #include <memory>
 #include <numeric>
-#include <queue>
-#include <sstream>
 #include <string>
 #include <type_traits>
 #include <set>
-#include <map>
 #include <vector>
 
 namespace CGAL {
@@ -237,7 +237,8 @@ public:
       // Scans often come with normals of arbitrary sign: orient them as ours when more than
       // a few neighbours disagree, and in any case make them point outwards.
       m_stats.input_normals_reoriented =
-        Point_set_skeletonization::internal::normal_inconsistency(estimation.normals, m_neighbors) > 0.05;
+        Point_set_skeletonization::internal::normal_inconsistency(estimation.normals, m_neighbors) >
+        Point_set_skeletonization::internal::input_normal_disagreement;
       if(m_stats.input_normals_reoriented)
       {
         Point_set_skeletonization::internal::orient_normals<ConcurrencyTag>(
@@ -317,15 +318,7 @@ public:
     if(m_stage >= Stage_relevant_points) return;
     optimize_normals();
     begin_stage("relevant points");
-    Point_set_skeletonization::internal::Relevant_point_settings settings;
-    settings.theta = m_options.opposite_normal_threshold();
-    settings.dead_zone = m_options.facet_dead_zone();
-    settings.spacing = m_stats.average_spacing;
-    settings.tube_radius = m_options.tube_radius_factor() * m_stats.average_spacing;
-    settings.max_visits = m_options.max_relevant_point_visits();
-    settings.rule = m_options.relevant_point_rule();
-    settings.long_pair_factor = m_options.long_pair_factor();
-    settings.reference_neighbors = m_options.number_of_neighbors();
+    const Point_set_skeletonization::internal::Relevant_point_settings settings(m_options, m_stats.average_spacing);
     std::vector<Vec3> feature_normals(m_features.indices.size());
     for(std::size_t i = 0; i < feature_normals.size(); ++i)
       feature_normals[i] = m_optimized_normals[m_features.indices[i]];
@@ -350,6 +343,7 @@ public:
   /// (Section 4.3); throws `Invalid_input` (`No_skeleton`) when no centroid survives.
   void shift_feature_points()
   {
+    namespace psi = Point_set_skeletonization::internal;
     if(m_stage >= Stage_centroids) return;
     compute_relevant_points();
     begin_stage("shift");
@@ -357,43 +351,28 @@ public:
     std::vector<char> valid(nf, 0);
     std::vector<Vec3> normals(nf);
     std::vector<double> curvatures(nf);
-    std::size_t thin = 0, with_pair = 0;
     for(std::size_t i = 0; i < nf; ++i)
     {
       const std::size_t f = m_features.indices[i];
       valid[i] = m_pairs.status[i] == Pair_status::On_ray || m_pairs.status[i] == Pair_status::Fallback;
       normals[i] = m_optimized_normals[f];
       curvatures[i] = m_curvature[f];
-      if(valid[i])
-      {
-        ++with_pair;
-        if(m_pairs.pairs[i].length < 3 * m_stats.average_spacing) ++thin;
-      }
     }
-    m_stats.thin_pairs = thin;
-    // Thin parts show either as short chords or, thinner than the reach of the orientation
-    // (both sides get normals of one sign), as feature points that find no opposite side;
-    // so do single-view scans and open sheets.
-    m_stats.thin_part_warning = (with_pair > 0 && double(thin) > 0.2 * double(with_pair)) ||
-                                2 * m_stats.pairs_without_relevant_point > nf;
+    flag_thin_parts(valid);
 
-    Point_set_skeletonization::internal::Shifting_settings settings;
-    settings.k = m_options.number_of_neighbors();
-    settings.long_pair_factor = m_options.long_pair_factor();
-    settings.ball_ratio = m_options.ball_ratio();
-    settings.min_chord_cosine = std::cos(m_options.max_chord_angle() * 3.14159265358979323846 / 180.);
-    settings.rule = m_options.centroid_rule();
-    m_shift = Point_set_skeletonization::internal::shift_feature_points<ConcurrencyTag>(
-      *m_search, m_positions, m_pairs.pairs, valid, normals, curvatures, candidate_normals(), settings, m_traits);
+    m_shift = psi::shift_feature_points<ConcurrencyTag>(*m_search, m_positions, m_pairs.pairs, valid, normals,
+                                                        curvatures, candidate_normals(),
+                                                        psi::Shifting_settings(m_options), m_traits);
     m_stats.pairs_rejected_long = m_shift.rejected_long;
     m_stats.pairs_rejected_ball = m_shift.rejected_ball;
     m_stats.pairs_rejected_skewed = m_shift.rejected_skewed;
     m_stats.pairs_rejected_outside = m_shift.rejected_outside;
     m_surface_fallback = m_options.surface_fallback() && m_shift.centroids.empty() && m_stats.thin_part_warning;
     if(m_surface_fallback)
-      m_shift = Point_set_skeletonization::internal::ball_mean_centroids<ConcurrencyTag>(
-        *m_search, m_positions, m_features.indices, normals, curvatures,
-        surface_fallback_radius_factor * m_stats.average_spacing, m_traits);
+      m_shift = psi::ball_mean_centroids<ConcurrencyTag>(*m_search, m_positions, m_features.indices, normals,
+                                                         curvatures,
+                                                         psi::surface_fallback_radius_factor * m_stats.average_spacing,
+                                                         m_traits);
     m_stats.surface_fallback = m_surface_fallback;
     m_stats.centroids = m_shift.centroids.size();
     if(m_shift.centroids.empty())
@@ -419,19 +398,7 @@ public:
       curvatures.push_back(c.curvature);
       radii.push_back(c.step);
     }
-    Point_set_skeletonization::internal::Spectral_clustering_settings spectral;
-    spectral.weights[0] = m_options.distance_weight();
-    spectral.weights[1] = m_options.normal_variation_weight();
-    spectral.weights[2] = m_options.curvature_weight();
-    spectral.min_clusters = m_options.min_clusters();
-    spectral.max_clusters = m_options.max_clusters();
-    spectral.number_of_neighbors = m_options.number_of_neighbors();
-    spectral.max_points = m_options.max_spectral_points();
-    spectral.restarts = m_options.kmeans_restarts();
-    spectral.seed = m_options.random_seed();
-    spectral.reading = m_options.tensor_reading();
-    spectral.rule = m_options.eigengap_rule();
-    spectral.distance_sigma_scale = m_options.distance_sigma_ratio();
+    const Point_set_skeletonization::internal::Spectral_clustering_settings spectral(m_options);
     m_spectral = Point_set_skeletonization::internal::cluster_centroids_spectrally<ConcurrencyTag>(
       positions, normals, curvatures, spectral, radii);
     m_stats.spectral_clusters = m_spectral.K;
@@ -439,14 +406,8 @@ public:
     m_stats.spectral_subsampled = m_spectral.sample_size < centroids.size() && m_spectral.sample_size > 0;
     checkpoint(0.8);
 
-    Point_set_skeletonization::internal::Region_growing_settings growing;
-    growing.number_of_neighbors = m_options.number_of_neighbors();
-    growing.density_threshold = m_options.density_threshold();
-    growing.seed_rule = m_options.region_seed_rule();
-    growing.min_regions_per_pass = m_options.min_regions_per_pass();
-    growing.box_volume = (std::max)(m_frame.volume(), (std::numeric_limits<double>::min)());
-    growing.stop_rule = m_options.region_growing_stop();
-    growing.spacing_factor = m_options.skeletal_point_spacing();
+    const Point_set_skeletonization::internal::Region_growing_settings growing(
+      m_options, (std::max)(m_frame.volume(), (std::numeric_limits<double>::min)()));
     Point_set_skeletonization::internal::Region_growing_statistics growing_stats;
     m_skeletal_points = Point_set_skeletonization::internal::grow_regions(centroids, m_spectral.labels, growing, &growing_stats);
     m_stats.skeletal_points = m_skeletal_points.size();
@@ -464,11 +425,13 @@ public:
     begin_stage("graph");
     // A skeletal point outside the shape (the mean of centroids of two parts that pass close
     // to each other) would pull the tree through the air: it is left out.
-    std::vector<Point_set_skeletonization::internal::Skeletal_point> inside;
-    m_graph_vertex_of_skeletal_point.assign(m_skeletal_points.size(), Point_set_skeletonization::internal::no_index);
+    namespace psi = Point_set_skeletonization::internal;
+    const psi::Inside_test<Geom_traits> test = inside_test();
+    std::vector<psi::Skeletal_point> inside;
+    m_graph_vertex_of_skeletal_point.assign(m_skeletal_points.size(), psi::no_index);
     for(std::size_t s = 0; s < m_skeletal_points.size(); ++s)
     {
-      if(!m_surface_fallback && !point_is_inside(m_skeletal_points[s].position)) continue;
+      if(!m_surface_fallback && !test.point_is_inside(m_skeletal_points[s].position)) continue;
       m_graph_vertex_of_skeletal_point[s] = inside.size();
       inside.push_back(m_skeletal_points[s]);
     }
@@ -479,19 +442,21 @@ public:
     m_graph = Point_set_skeletonization::internal::make_skeleton_graph(inside);
     // Edges through the air (between touching limbs) join the tree only as a last resort,
     // and never between two objects.
-    const std::vector<std::size_t> point_object = label_objects();
+    const std::vector<std::size_t> point_object =
+      psi::label_objects(m_positions, m_neighbors, m_spacing, m_options.object_link_factor());
     std::vector<std::size_t> vertex_object(inside.size());
     std::set<std::size_t> objects;
     for(std::size_t v = 0; v < inside.size(); ++v)
     {
-      vertex_object[v] = object_near(inside[v].position, point_object);
+      vertex_object[v] = psi::object_near(*m_search, m_traits, inside[v].position, point_object,
+                                          m_options.number_of_neighbors());
       objects.insert(vertex_object[v]);
     }
     m_stats.objects = objects.size();
     // Without opposite sides the orientation says nothing of inside: every edge counts as
     // through the air, so that the edges still link vertices of one object only.
     Point_set_skeletonization::internal::connect_skeletal_points(
-      m_graph, [this](const Vec3& a, const Vec3& b) { return !m_surface_fallback && segment_is_inside(a, b); },
+      m_graph, [&](const Vec3& a, const Vec3& b) { return !m_surface_fallback && test.segment_is_inside(a, b); },
       vertex_object);
     end_stage(Stage_graph, 0.88);
   }
@@ -506,10 +471,11 @@ public:
       m_graph, m_options.pruning_threshold(), m_options.pruning_rule(), m_options.prune_needs_junction());
     m_stats.merged_junctions = Point_set_skeletonization::internal::merge_junctions(m_graph);
     m_stats.loops_added = 0;
+    const Point_set_skeletonization::internal::Inside_test<Geom_traits> test = inside_test();
     if(m_options.close_loops() && !m_surface_fallback)  // no inside test to guard a loop
       m_stats.loops_added = Point_set_skeletonization::internal::close_loops(
         m_graph, m_options.number_of_neighbors(), m_options.loop_distance_factor(), m_options.expected_genus(),
-        [this](const Vec3& a, const Vec3& b) { return segment_is_inside(a, b); });
+        [&test](const Vec3& a, const Vec3& b) { return test.segment_is_inside(a, b); });
     m_stats.smoothed_vertices = Point_set_skeletonization::internal::smooth_skeleton(m_graph, m_options.smoothing_passes());
     end_stage(Stage_refined, 0.92);
   }
@@ -518,40 +484,33 @@ public:
   /// input points it stands for (every input point goes to exactly one vertex).
   void convert_to_skeleton(Skeleton& skeleton)
   {
+    namespace psi = Point_set_skeletonization::internal;
     refine_skeleton();
     begin_stage("correspondence");
     skeleton.clear();
     std::vector<std::size_t> old_to_new;
-    Point_set_skeletonization::internal::compact(m_graph, old_to_new);
+    psi::compact(m_graph, old_to_new);
     std::vector<std::size_t> live;
+    std::vector<Vec3> vertex_positions;
     for(std::size_t v = 0; v < m_graph.vertices.size(); ++v)
-      if(!m_graph.vertices[v].removed) live.push_back(v);
+      if(!m_graph.vertices[v].removed) { live.push_back(v); vertex_positions.push_back(m_graph.vertices[v].position); }
     for(std::size_t v : live)
     {
       typename Skeleton::vertex_descriptor d = boost::add_vertex(skeleton);
-      skeleton[d].point = Point_set_skeletonization::internal::to_point(m_traits, Vec3(m_graph.vertices[v].position + m_origin));
+      skeleton[d].point = psi::to_point(m_traits, Vec3(m_graph.vertices[v].position + m_origin));
       skeleton[d].radius = m_graph.vertices[v].radius;
       skeleton[d].group = m_graph.vertices[v].group;
     }
     for(std::size_t v : live)
       for(std::size_t w : m_graph.adjacency[v])
         if(v < w) boost::add_edge(old_to_new[v], old_to_new[w], skeleton);
+    fill_missing_radii(skeleton);
 
-    // radii: a vertex without a positive radius takes the mean of its neighbours'
-    for(std::size_t pass = 0; pass < 3; ++pass)
-      for(auto v : CGAL::make_range(boost::vertices(skeleton)))
-      {
-        if(skeleton[v].radius > 0) continue;
-        double sum = 0; std::size_t count = 0;
-        for(auto w : CGAL::make_range(boost::adjacent_vertices(v, skeleton)))
-          if(skeleton[w].radius > 0) { sum += skeleton[w].radius; ++count; }
-        if(count > 0) skeleton[v].radius = sum / double(count);
-      }
-    for(auto v : CGAL::make_range(boost::vertices(skeleton)))
-      if(!(skeleton[v].radius > 0)) skeleton[v].radius = m_stats.average_spacing;
-
-    // correspondence: every input point, through its distinct point, to one vertex
-    const std::vector<std::size_t> vertex_of_point = assign_points_to_vertices(old_to_new);
+    // every input point, through its distinct point, to one vertex
+    const std::vector<std::size_t> vertex_of_point = psi::assign_points_to_vertices(
+      m_positions, m_neighbors, m_shift.centroids,
+      psi::vertices_of_centroids(m_shift.centroids.size(), m_skeletal_points, m_graph_vertex_of_skeletal_point, old_to_new),
+      vertex_positions);
     for(std::size_t i = 0; i < m_input_to_internal.size(); ++i)
       skeleton[vertex_of_point[m_input_to_internal[i]]].correspondence.push_back(i);
 
@@ -574,7 +533,7 @@ public:
   /// the number of input points
   std::size_t number_of_input_points() const { return m_range.size(); }
 
-  /// the origin and the three axes of the frame of the distance field substitution
+  /// the three axes (unit vectors) of the frame of the distance field substitution (Section 4.1)
   std::array<Vector_3, 3> frame_axes() const
   {
     std::array<Vector_3, 3> axes;
@@ -586,11 +545,8 @@ public:
   /// the distance field substitution (D_1, D_2, D_3) of Eq. (1) of input point `i`
   std::array<FT, 3> distance_field(std::size_t i) const
   {
-    const Vec3 u = m_frame.coordinates(m_positions[m_input_to_internal[i]]) - m_frame.lo;
-    const Vec3 e = m_frame.hi - m_frame.lo;
-    std::array<FT, 3> d;
-    for(int a = 0; a < 3; ++a) d[a] = e[a] > 0 ? u[a] / e[a] : 0.;
-    return d;
+    const Vec3 d = Point_set_skeletonization::internal::distance_field(m_frame, m_positions[m_input_to_internal[i]]);
+    return {{d[0], d[1], d[2]}};
   }
 
   /// the mean curvature of input point `i` (negative on convex parts)
@@ -672,130 +628,46 @@ private:
     if(m_callback && !m_callback(fraction)) throw Point_set_skeletonization::Cancelled();
   }
 
-  // Objects (ALGORITHM.md, several objects): the connected components of the input points,
-  // two points being linked when one is among the k nearest of the other and they are
-  // closer than object_link_factor x the smaller of their spacings. A hole in a surface
-  // (missing data) leaves the surface connected around it; two shapes further apart than a
-  // few spacings are two objects, and the skeleton never links them through the air.
-  std::vector<std::size_t> label_objects() const
+  Point_set_skeletonization::internal::Inside_test<Geom_traits> inside_test() const
   {
-    const std::size_t n = m_positions.size();
-    Point_set_skeletonization::internal::Disjoint_sets sets(n);
-    const double factor = m_options.object_link_factor();
-    for(std::size_t i = 0; i < n; ++i)
-      for(const std::size_t* it = m_neighbors.begin(i); it != m_neighbors.end(i); ++it)
-        if((m_positions[*it] - m_positions[i]).norm() <= factor * (std::min)(m_spacing[i], m_spacing[*it]))
-          sets.unite(i, *it);
-    std::vector<std::size_t> object(n);
-    for(std::size_t i = 0; i < n; ++i) object[i] = sets.find(i);
-    return object;
+    return Point_set_skeletonization::internal::Inside_test<Geom_traits>(
+      *m_search, m_positions, candidate_normals(), m_stats.average_spacing, m_traits);
   }
 
-  // the object of a point of the skeleton: the most frequent among its k nearest input
-  // points (ties: the smaller label), so that a stray point inside a tube does not decide
-  std::size_t object_near(const Vec3& p, const std::vector<std::size_t>& object) const
+  // Thin parts show either as short chords or, thinner than the reach of the orientation
+  // (both sides get normals of one sign), as feature points that find no opposite side; so
+  // do single-view scans and open sheets. `valid[i]`: feature i has a pair.
+  void flag_thin_parts(const std::vector<char>& valid)
   {
-    std::vector<std::size_t> nb;
-    m_search->k_nearest(Point_set_skeletonization::internal::to_point(m_traits, p), m_options.number_of_neighbors(), nb);
-    std::map<std::size_t, std::size_t> count;
-    for(std::size_t q : nb) ++count[object[q]];
-    std::size_t best = object[nb.front()], best_count = 0;
-    for(const auto& c : count)
-      if(c.second > best_count) { best = c.first; best_count = c.second; }
-    return best;
-  }
-
-  // a point is inside when it lies behind the oriented surface seen from its nearest point
-  bool point_is_inside(const Vec3& p) const
-  {
-    const std::size_t q = m_search->nearest(Point_set_skeletonization::internal::to_point(m_traits, p));
-    return (p - m_positions[q]).dot(candidate_normals()[q]) <= 0;
-  }
-
-  // Section 6.4 guard: a segment is inside the shape when all its samples (one per spacing)
-  // lie behind the oriented surface, seen from their nearest input point. The samples are
-  // visited coarse to fine (0, m, m/2, 3m/4, ...) so that an outside stretch shows up
-  // after few queries.
-  bool segment_is_inside(const Vec3& a, const Vec3& b) const
-  {
-    const double length = (b - a).norm();
-    const std::size_t samples = (std::max)(std::size_t(2), std::size_t(std::ceil(length / m_stats.average_spacing)) + 1);
-    const std::size_t last = samples - 1;
-    std::size_t top = 1;
-    while(top < last) top *= 2;
-    auto inside_at = [&](std::size_t j)
-    { return point_is_inside(a + (double(j) / double(last)) * (b - a)); };
-    if(!inside_at(0) || !inside_at(last)) return false;
-    for(std::size_t stride = top; stride >= 2; stride /= 2)
-      for(std::size_t j = stride / 2; j < last; j += stride)  // the odd multiples of stride / 2
-        if(!inside_at(j)) return false;
-    return true;
-  }
-
-  // ALGORITHM.md section 10: a multi-source Dijkstra on the k-NN graph, from the feature and
-  // relevant points of every kept pair, labelled with the final vertex of their centroid.
-  // Points it cannot reach get the vertex nearest to them.
-  std::vector<std::size_t> assign_points_to_vertices(const std::vector<std::size_t>& old_to_new) const
-  {
-    const std::size_t n = m_points.size();
-    const std::size_t none = Point_set_skeletonization::internal::no_index;
-    std::vector<std::size_t> centroid_vertex(m_shift.centroids.size(), none);
-    for(std::size_t s = 0; s < m_skeletal_points.size(); ++s)
+    namespace psi = Point_set_skeletonization::internal;
+    std::size_t thin = 0, with_pair = 0;
+    for(std::size_t i = 0; i < valid.size(); ++i)
     {
-      const std::size_t g = m_graph_vertex_of_skeletal_point[s];
-      if(g == none) continue;
-      for(std::size_t c : m_skeletal_points[s].members) centroid_vertex[c] = old_to_new[g];
+      if(!valid[i]) continue;
+      ++with_pair;
+      if(m_pairs.pairs[i].length < psi::thin_pair_spacings * m_stats.average_spacing) ++thin;
     }
+    m_stats.thin_pairs = thin;
+    m_stats.thin_part_warning =
+      (with_pair > 0 && double(thin) > psi::thin_pair_share * double(with_pair)) ||
+      double(m_stats.pairs_without_relevant_point) > psi::unpaired_feature_share * double(valid.size());
+  }
 
-    std::vector<std::size_t> label(n, none);
-    std::vector<double> distance(n, (std::numeric_limits<double>::max)());
-    typedef std::pair<double, std::size_t> Entry;
-    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > queue;
-    for(std::size_t c = 0; c < m_shift.centroids.size(); ++c)
-    {
-      if(centroid_vertex[c] == none) continue;
-      for(std::size_t p : {m_shift.centroids[c].feature, m_shift.centroids[c].relevant})
-        if(label[p] == none) { label[p] = centroid_vertex[c]; distance[p] = 0; queue.emplace(0., p); }
-    }
-    while(!queue.empty())
-    {
-      const Entry top = queue.top();
-      queue.pop();
-      if(top.first > distance[top.second]) continue;
-      const std::size_t i = top.second;
-      for(const std::size_t* it = m_neighbors.begin(i); it != m_neighbors.end(i); ++it)
+  // A vertex without a positive radius takes the mean of its neighbours' (three passes
+  // reach three edges away), or else the average spacing.
+  void fill_missing_radii(Skeleton& skeleton) const
+  {
+    for(std::size_t pass = 0; pass < 3; ++pass)
+      for(auto v : CGAL::make_range(boost::vertices(skeleton)))
       {
-        const double d = top.first + (m_positions[*it] - m_positions[i]).norm();
-        if(d < distance[*it] || (d == distance[*it] && label[i] < label[*it]))
-        {
-          distance[*it] = d;
-          label[*it] = label[i];
-          queue.emplace(d, *it);
-        }
+        if(skeleton[v].radius > 0) continue;
+        double sum = 0; std::size_t count = 0;
+        for(auto w : CGAL::make_range(boost::adjacent_vertices(v, skeleton)))
+          if(skeleton[w].radius > 0) { sum += skeleton[w].radius; ++count; }
+        if(count > 0) skeleton[v].radius = sum / double(count);
       }
-    }
-    std::vector<std::size_t> unreached;
-    for(std::size_t i = 0; i < n; ++i) if(label[i] == none) unreached.push_back(i);
-    if(!unreached.empty())
-    {
-      typedef CGAL::Simple_cartesian<double> Local_kernel;
-      std::vector<Local_kernel::Point_3> vertices;
-      std::vector<std::size_t> vertex_index;
-      for(std::size_t v = 0; v < m_graph.vertices.size(); ++v)
-      {
-        if(m_graph.vertices[v].removed) continue;
-        const Vec3& p = m_graph.vertices[v].position;
-        vertices.emplace_back(p[0], p[1], p[2]);
-        vertex_index.push_back(old_to_new[v]);
-      }
-      const Point_set_skeletonization::internal::Neighbor_search<Local_kernel> search(vertices);
-      for(std::size_t i : unreached)
-      {
-        const Vec3& p = m_positions[i];
-        label[i] = vertex_index[search.nearest(Local_kernel::Point_3(p[0], p[1], p[2]))];
-      }
-    }
-    return label;
+    for(auto v : CGAL::make_range(boost::vertices(skeleton)))
+      if(!(skeleton[v].radius > 0)) skeleton[v].radius = m_stats.average_spacing;
   }
 
   enum Stage_id { Stage_none, Stage_input, Stage_normals, Stage_features, Stage_optimization,
@@ -848,134 +720,26 @@ private:
 
   void copy_and_check_input()
   {
-    typedef Point_set_skeletonization::Invalid_input Invalid_input;
-    const std::size_t n = m_range.size();
+    namespace psi = Point_set_skeletonization::internal;
     m_stats = Statistics();
-    m_stats.input_points = n;
-    if(n < m_options.min_points())
-    {
-      std::ostringstream s;
-      s << "too few points: " << n << " (at least " << m_options.min_points() << " are needed)";
-      throw Invalid_input(Invalid_input::Too_few_points, s.str());
-    }
-    std::vector<Vec3> input(n);
-    std::size_t non_finite = 0, first_non_finite = 0;
-    {
-      std::size_t i = 0;
-      for(const auto& element : m_range)
-      {
-        input[i] = Point_set_skeletonization::internal::to_vec3(m_traits, get(m_point_map, element));
-        if(!input[i].allFinite() && non_finite++ == 0) first_non_finite = i;
-        ++i;
-      }
-    }
-    if(non_finite > 0)
-    {
-      std::ostringstream s;
-      s << non_finite << " point(s) with a non-finite coordinate, the first at index " << first_non_finite;
-      throw Invalid_input(Invalid_input::Non_finite_coordinate, s.str());
-    }
-
-    // Merge exact and near duplicates (closer than 1e-9 of the box diagonal, on a grid of that
-    // cell size): they would make 1/|p_j - p_i| of Eq. (3) infinite.
-    Vec3 lo = input[0], hi = input[0];
-    for(const Vec3& p : input) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
-    // Squared distances must stay within double arithmetic; all points identical is left to
-    // the duplicate check below.
-    const double extent = (hi - lo).maxCoeff();
-    if(!(extent <= 1e150) || (extent > 0 && extent < 1e-150))
-    {
-      std::ostringstream s;
-      s << "the points span " << extent << " along an axis: beyond 1e150 or below 1e-150, squared distances "
-        << "overflow or underflow; rescale the points";
-      throw Invalid_input(Invalid_input::Coordinate_range, s.str());
-    }
-    const double cell = 1e-9 * (hi - lo).norm();
-    std::vector<std::array<std::int64_t, 3> > keys(n);
-    for(std::size_t i = 0; i < n; ++i)
-      for(int a = 0; a < 3; ++a)
-        keys[i][a] = cell > 0 ? std::int64_t(std::floor((input[i][a] - lo[a]) / cell)) : 0;
-    std::vector<std::size_t> order(n);
-    std::iota(order.begin(), order.end(), std::size_t(0));
-    Point_set_skeletonization::internal::sort_totally<ConcurrencyTag>(order.begin(), order.end(),
-      [&](std::size_t a, std::size_t b) { return keys[a] < keys[b] || (keys[a] == keys[b] && a < b); });
-    m_input_to_internal.assign(n, 0);
-    std::vector<std::size_t> representative(n);
-    for(std::size_t r = 0; r < n; ++r)
-    {
-      const std::size_t i = order[r];
-      representative[i] = (r > 0 && keys[order[r - 1]] == keys[i]) ? representative[order[r - 1]] : i;
-    }
-    m_internal_to_input.clear();
-    for(std::size_t i = 0; i < n; ++i)
-      if(representative[i] == i) m_internal_to_input.push_back(i);
-    // Internal order: along a Morton curve, ties by coordinates. Neighbours then sit close in
-    // memory (every stage walks neighbour lists), and the order does not depend on the
-    // order of the input.
-    {
-      std::vector<std::uint64_t> code(n, 0);
-      for(std::size_t i : m_internal_to_input)
-        code[i] = Point_set_skeletonization::internal::morton_code(input[i], lo, extent);
-      // distinct points differ in a coordinate: a total order
-      Point_set_skeletonization::internal::sort_totally<ConcurrencyTag>(m_internal_to_input.begin(), m_internal_to_input.end(),
-        [&](std::size_t a, std::size_t b)
-      {
-        if(code[a] != code[b]) return code[a] < code[b];
-        return std::lexicographical_compare(input[a].data(), input[a].data() + 3, input[b].data(), input[b].data() + 3);
-      });
-    }
-    std::vector<std::size_t> internal_of(n, Point_set_skeletonization::internal::no_index);
-    for(std::size_t j = 0; j < m_internal_to_input.size(); ++j) internal_of[m_internal_to_input[j]] = j;
-    for(std::size_t i = 0; i < n; ++i) m_input_to_internal[i] = internal_of[representative[i]];
-    m_stats.merged_duplicates = n - m_internal_to_input.size();
-    if(m_internal_to_input.size() < m_options.min_points())
-    {
-      std::ostringstream s;
-      s << "too few distinct points: " << m_internal_to_input.size() << " (at least "
-        << m_options.min_points() << " are needed)";
-      throw Invalid_input(Invalid_input::Too_few_points, s.str());
-    }
-
-    // Internal coordinates are relative to the lowest corner of the box, so that a cloud far
-    // from the origin (coordinates around 1e12, ulp 1e-4) keeps the precision of one near it:
-    // p - lo is exact for coordinates within a factor 2 of the corner (Sterbenz), and the
-    // result does not depend on where the cloud is.
-    m_origin = lo;
-    m_positions.resize(m_internal_to_input.size());
-    m_points.resize(m_internal_to_input.size());
-    for(std::size_t j = 0; j < m_internal_to_input.size(); ++j)
-    {
-      m_positions[j] = input[m_internal_to_input[j]] - m_origin;
-      m_points[j] = Point_set_skeletonization::internal::to_point(m_traits, m_positions[j]);
-    }
-
-    // A flat or linear cloud has no volume and no cross-sections.
-    Vec3 c = Vec3::Zero();
-    for(const Vec3& p : m_positions) c += p;
-    c /= double(m_positions.size());
-    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-    for(const Vec3& p : m_positions) cov += (p - c) * (p - c).transpose();
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(cov);
-    if(!(eigen.eigenvalues()[0] > 1e-8 * eigen.eigenvalues()[2]))
-      throw Invalid_input(Invalid_input::Degenerate_point_set,
-                          "the points are (nearly) coplanar or collinear: there is no volume to skeletonize");
-
-    m_frame = Point_set_skeletonization::internal::compute_frame<Geom_traits>(m_options.frame(), m_points, m_positions);
+    m_stats.input_points = m_range.size();
+    psi::Prepared_input prepared =
+      psi::prepare_input<ConcurrencyTag>(m_range, m_point_map, m_traits, m_options.min_points());
+    m_stats.merged_duplicates = prepared.merged_duplicates;
+    m_input_to_internal = std::move(prepared.input_to_internal);
+    m_internal_to_input = std::move(prepared.internal_to_input);
+    m_origin = prepared.origin;
+    m_positions = std::move(prepared.positions);
+    m_points.resize(m_positions.size());
+    for(std::size_t j = 0; j < m_positions.size(); ++j) m_points[j] = psi::to_point(m_traits, m_positions[j]);
+    m_frame = psi::compute_frame<Geom_traits>(m_options.frame(), m_points, m_positions);
 
     // One Kd-tree and one neighbour cache serve every stage.
     m_search.reset(new Search(m_points, ConcurrencyTag()));
-    m_neighbors.k = (std::max)({m_options.number_of_neighbors(), m_options.number_of_geometry_neighbors() - 1, std::size_t(6)});
-    m_neighbors.k = (std::min)(m_neighbors.k, m_points.size() - 1);
-    m_neighbors.indices.assign(m_points.size() * m_neighbors.k, 0);
-    m_spacing.assign(m_points.size(), 0.);
-    Point_set_skeletonization::internal::parallel_for<ConcurrencyTag>(m_points.size(), [&](std::size_t i)
-    {
-      std::size_t* row = m_neighbors.indices.data() + i * m_neighbors.k;
-      m_search->k_nearest(m_points[i], m_neighbors.k, row, i);  // k < n: the row is full
-      double sum = 0;
-      for(std::size_t j = 0; j < 6; ++j) sum += (m_positions[row[j]] - m_positions[i]).norm();
-      m_spacing[i] = sum / 6.;
-    });
+    const std::size_t k = (std::min)((std::max)({m_options.number_of_neighbors(),
+                                                 m_options.number_of_geometry_neighbors() - 1, std::size_t(6)}),
+                                     m_points.size() - 1);
+    psi::cache_neighbors<ConcurrencyTag>(*m_search, m_points, m_positions, k, m_neighbors, m_spacing);
     m_stats.average_spacing = std::accumulate(m_spacing.begin(), m_spacing.end(), 0.) / double(m_spacing.size());
   }
 
@@ -999,7 +763,7 @@ private:
   std::vector<std::size_t> m_internal_to_input;   // the first input point of each distinct point
   std::unique_ptr<Search> m_search;
   Point_set_skeletonization::internal::Neighbor_lists m_neighbors;
-  std::vector<double> m_spacing;         // mean distance of each point to its 6 nearest
+  std::vector<double> m_spacing;         // mean distance of each point to its nearest (internal::spacing_neighbors)
   Vec3 m_origin = Vec3::Zero();          // lowest corner of the input box: internal coordinates are relative to it
   Point_set_skeletonization::internal::Frame_box m_frame;
 
@@ -1014,9 +778,6 @@ private:
   Point_set_skeletonization::internal::Relevant_point_result m_pairs;
   Point_set_skeletonization::internal::Shifting_result m_shift;
   bool m_surface_fallback = false;  // no centroid on a thin or open shape: ball means instead
-  // the radius of the fallback's balls, in spacings: wider than a plate that the orientation
-  // cannot resolve (about 3 spacings thick with the default neighbourhood)
-  static constexpr double surface_fallback_radius_factor = 4;
   Point_set_skeletonization::internal::Spectral_clustering_result m_spectral;
   std::vector<Point_set_skeletonization::internal::Skeletal_point> m_skeletal_points;
   std::vector<std::size_t> m_graph_vertex_of_skeletal_point;   // no_index: left out

@@ -14,11 +14,14 @@
 // parallel build makes the same splits: the tree does not depend on the tag), and queried
 // concurrently afterwards.
 
+#include <CGAL/Point_set_skeletonization/internal/pipeline_data.h>
+
 #include <CGAL/Search_traits_3.h>
 #include <CGAL/Search_traits_adapter.h>
 #include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Orthogonal_incremental_neighbor_search.h>
 #include <CGAL/Fuzzy_sphere.h>
+#include <CGAL/Simple_cartesian.h>
 #include <CGAL/property_map.h>
 #include <CGAL/tags.h>
 
@@ -228,6 +231,51 @@ private:
   const std::vector<Point>& m_points;
   Point_map m_map;
   Tree m_tree;
+};
+
+/// a Kd-tree over positions of the pipeline (`Vec3`, or those of the listed indices only),
+/// which keeps the copy of the points it searches. Indices are positions in that copy.
+class Position_search
+{
+public:
+  typedef CGAL::Simple_cartesian<double> Kernel;
+  typedef Kernel::Point_3 Point;
+  typedef Neighbor_search<Kernel> Search;
+
+  static Point to_point(const Vec3& p) { return Point(p[0], p[1], p[2]); }
+
+  explicit Position_search(const std::vector<Vec3>& positions)
+    : m_points(copy(positions, nullptr)), m_search(m_points) {}
+  Position_search(const std::vector<Vec3>& positions, const std::vector<std::size_t>& indices)
+    : m_points(copy(positions, &indices)), m_search(m_points) {}
+
+  Position_search(const Position_search&) = delete;
+  Position_search& operator=(const Position_search&) = delete;
+
+  std::size_t size() const { return m_points.size(); }
+  const Search& search() const { return m_search; }
+
+  std::size_t nearest(const Vec3& q) const { return m_search.nearest(to_point(q)); }
+  void k_nearest(const Vec3& q, std::size_t k, std::vector<std::size_t>& out) const
+  { m_search.k_nearest(to_point(q), k, out); }
+  void k_nearest_of(std::size_t i, std::size_t k, std::vector<std::size_t>& out) const
+  { m_search.k_nearest_of(i, k, out); }
+  void within_radius(const Vec3& q, double r, std::vector<std::size_t>& out) const
+  { m_search.within_radius(to_point(q), r, out); }
+  Search::Incremental_search incremental(const Vec3& q) const { return m_search.incremental(to_point(q)); }
+
+private:
+  static std::vector<Point> copy(const std::vector<Vec3>& positions, const std::vector<std::size_t>* indices)
+  {
+    std::vector<Point> points;
+    points.reserve(indices ? indices->size() : positions.size());
+    if(indices) for(std::size_t i : *indices) points.push_back(to_point(positions[i]));
+    else for(const Vec3& p : positions) points.push_back(to_point(p));
+    return points;
+  }
+
+  std::vector<Point> m_points;  // before m_search, which refers to it
+  Search m_search;
 };
 
 /// the k nearest other points of every point, computed once and reused by the stages.

@@ -15,6 +15,7 @@
 
 #include <CGAL/Point_set_skeletonization/Parameters.h>
 #include <CGAL/Point_set_skeletonization/internal/pipeline_data.h>
+#include <CGAL/Point_set_skeletonization/internal/principal_components.h>
 #include <CGAL/optimal_bounding_box.h>
 #include <CGAL/Aff_transformation_3.h>
 
@@ -45,14 +46,10 @@ inline void fit_frame_box(const std::vector<Vec3>& points, Frame_box& frame)
 inline Frame_box principal_axes_frame(const std::vector<Vec3>& points)
 {
   Frame_box frame;
-  Vec3 c = Vec3::Zero();
-  for(const Vec3& p : points) c += p;
-  c /= double(points.size());
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for(const Vec3& p : points) cov += (p - c) * (p - c).transpose();
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(cov);
+  const Principal_components pca = principal_components(points);
+  const Vec3& c = pca.mean;
   Eigen::Matrix3d axes;
-  for(int a = 0; a < 3; ++a) axes.col(a) = solver.eigenvectors().col(2 - a);
+  for(int a = 0; a < 3; ++a) axes.col(a) = pca.vectors.col(2 - a);
   for(int a = 0; a < 2; ++a)
   {
     double third = 0;
@@ -108,16 +105,13 @@ Frame_box compute_frame(Point_set_skeletonization::Frame rule,
   }
 }
 
-// Eq. (1): D_a(p) = (u_a(p) - lo_a) / (hi_a - lo_a), in [0, 1].
-inline std::vector<Vec3> distance_field_substitution(const std::vector<Vec3>& points, const Frame_box& frame)
+// Eq. (1): D_a(p) = (u_a(p) - lo_a) / (hi_a - lo_a), in [0, 1] (0 along a flat axis).
+inline Vec3 distance_field(const Frame_box& frame, const Vec3& p)
 {
-  std::vector<Vec3> d(points.size());
+  const Vec3 u = frame.coordinates(p) - frame.lo;
   const Vec3 extent = frame.hi - frame.lo;
-  for(std::size_t i = 0; i < points.size(); ++i)
-  {
-    const Vec3 u = frame.coordinates(points[i]) - frame.lo;
-    for(int a = 0; a < 3; ++a) d[i][a] = extent[a] > 0 ? u[a] / extent[a] : 0.;
-  }
+  Vec3 d;
+  for(int a = 0; a < 3; ++a) d[a] = extent[a] > 0 ? u[a] / extent[a] : 0.;
   return d;
 }
 

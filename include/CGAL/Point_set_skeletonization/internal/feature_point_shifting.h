@@ -20,8 +20,9 @@
 #include <CGAL/Point_set_skeletonization/internal/parallel_for.h>
 #include <CGAL/Point_set_skeletonization/internal/pipeline_data.h>
 #include <CGAL/Point_set_skeletonization/internal/conversions.h>
-#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Point_set_skeletonization/internal/pair_length_reference.h>
 
+#include <cmath>
 #include <vector>
 
 namespace CGAL {
@@ -30,17 +31,21 @@ namespace internal {
 
 struct Shifting_settings
 {
-  std::size_t k = 8;               // features whose mean pair length is the reference
-  double long_pair_factor = 1.0;   // gamma
-  double ball_ratio = 0.5;         // beta (0 = off)
-  double min_chord_cosine = -1;    // cosine of the largest angle between chord and N_r (-1 = off)
-  Point_set_skeletonization::Centroid_rule rule = Point_set_skeletonization::Centroid_rule::Shift;
+  explicit Shifting_settings(const Parameters& p = Parameters())
+    : k(p.number_of_neighbors()), long_pair_factor(p.long_pair_factor()), ball_ratio(p.ball_ratio()),
+      min_chord_cosine(std::cos(p.max_chord_angle() * 3.14159265358979323846 / 180.)), rule(p.centroid_rule())
+  {}
+
+  std::size_t k;                   // features whose mean pair length is the reference
+  double long_pair_factor;         // gamma
+  double ball_ratio;               // beta (0 = off)
+  double min_chord_cosine;         // cosine of the largest angle between chord and N_r (-1 = off)
+  Point_set_skeletonization::Centroid_rule rule;
 };
 
 struct Shifting_result
 {
   std::vector<Centroid> centroids;
-  std::vector<std::size_t> pair_of_centroid;   // index in the pair list of each centroid
   std::size_t rejected_long = 0;
   std::size_t rejected_ball = 0;
   std::size_t rejected_skewed = 0;
@@ -60,7 +65,6 @@ Shifting_result shift_feature_points(const Neighbor_search<GT>& search,
                                      const Shifting_settings& settings,
                                      const GT& traits)
 {
-  typedef CGAL::Simple_cartesian<double> Local_kernel;
   Shifting_result result;
 
   std::vector<std::size_t> with_pair;
@@ -68,14 +72,14 @@ Shifting_result shift_feature_points(const Neighbor_search<GT>& search,
   if(with_pair.empty()) return result;
 
   // the reference length of each pair: the mean over the k nearest other features with pairs
-  std::vector<Local_kernel::Point_3> feature_points;
-  feature_points.reserve(with_pair.size());
+  std::vector<Vec3> feature_positions;
+  std::vector<double> lengths;
   for(std::size_t i : with_pair)
   {
-    const Vec3& p = positions[pairs[i].feature];
-    feature_points.emplace_back(p[0], p[1], p[2]);
+    feature_positions.push_back(positions[pairs[i].feature]);
+    lengths.push_back(pairs[i].length);
   }
-  const Neighbor_search<Local_kernel> feature_search(feature_points);
+  const Pair_length_reference reference(feature_positions, lengths);
 
   enum Verdict : char { Kept, Long, Skewed, Outside, Ball };
   std::vector<char> verdict(with_pair.size(), Kept);
@@ -83,14 +87,11 @@ Shifting_result shift_feature_points(const Neighbor_search<GT>& search,
   parallel_for<ConcurrencyTag>(with_pair.size(), [&](std::size_t w)
   {
     const Feature_pair& pair = pairs[with_pair[w]];
-    std::vector<std::size_t> nb;
-    feature_search.k_nearest_of(w, settings.k, nb);
-    if(!nb.empty())
+    double mean;
+    if(reference.mean_near_pair(w, settings.k, mean) && pair.length > settings.long_pair_factor * mean)
     {
-      double mean = 0;
-      for(std::size_t q : nb) mean += pairs[with_pair[q]].length;
-      mean /= double(nb.size());
-      if(pair.length > settings.long_pair_factor * mean) { verdict[w] = Long; return; }
+      verdict[w] = Long;
+      return;
     }
     const Vec3 chord = (positions[pair.relevant] - positions[pair.feature]) / pair.length;
     if(chord.dot(point_normals[pair.relevant]) < settings.min_chord_cosine) { verdict[w] = Skewed; return; }
@@ -123,7 +124,6 @@ Shifting_result shift_feature_points(const Neighbor_search<GT>& search,
     if(verdict[w] == Outside) { ++result.rejected_outside; continue; }
     if(verdict[w] == Ball) { ++result.rejected_ball; continue; }
     result.centroids.push_back(candidates[w]);
-    result.pair_of_centroid.push_back(with_pair[w]);
   }
   return result;
 }
@@ -167,7 +167,6 @@ Shifting_result ball_mean_centroids(const Neighbor_search<GT>& search,
     c.curvature = curvatures[s];
     c.step = 0.5 * radius;  // the half-thickness of a part that the ball spans, at most
   });
-  for(std::size_t s = 0; s < seeds.size(); ++s) result.pair_of_centroid.push_back(s);
   return result;
 }
 

@@ -16,8 +16,8 @@
 #include <CGAL/Point_set_skeletonization/internal/Neighbor_search.h>
 #include <CGAL/Point_set_skeletonization/internal/Skeleton_graph.h>
 #include <CGAL/Point_set_skeletonization/internal/pipeline_data.h>
+#include <CGAL/Point_set_skeletonization/internal/constants.h>
 
-#include <CGAL/Simple_cartesian.h>
 #include <CGAL/assertions.h>
 
 #include <algorithm>
@@ -62,11 +62,6 @@ inline bool graph_distance_at_least(const Skeleton_graph& g, std::size_t a, std:
   return true;
 }
 
-/// a loop is closed only where the way round through the graph is this many times longer
-/// than the gap: a real handle, not a fold between two tips of one junction or a
-/// fingertip against the palm.
-constexpr double loop_graph_distance_ratio = 8;
-
 /// a pair of endpoints `a < b` that could be joined.
 struct Loop_candidate
 {
@@ -85,20 +80,18 @@ struct Loop_candidate
 inline std::vector<double> local_mean_edge_lengths(const Skeleton_graph& g, const std::vector<std::size_t>& queries,
                                                    std::size_t k)
 {
-  typedef CGAL::Simple_cartesian<double> Kernel;
   std::vector<double> out(queries.size(), 0.);
   const std::vector<std::size_t> live = g.live_vertices();
   if(live.size() < 2 || k == 0) return out;
   std::vector<std::size_t> local(g.size(), no_index);
-  std::vector<Kernel::Point_3> points;
+  std::vector<Vec3> points;
   points.reserve(live.size());
   for(std::size_t i = 0; i < live.size(); ++i)
   {
-    const Vec3& p = g.vertices[live[i]].position;
-    points.push_back(Kernel::Point_3(p.x(), p.y(), p.z()));
+    points.push_back(g.vertices[live[i]].position);
     local[live[i]] = i;
   }
-  const Neighbor_search<Kernel> search(points);
+  const Position_search search(points);
   std::vector<std::size_t> neighbors;
   std::vector<std::pair<std::size_t, std::size_t> > edges;
   for(std::size_t q = 0; q < queries.size(); ++q)

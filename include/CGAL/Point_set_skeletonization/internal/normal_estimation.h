@@ -13,6 +13,7 @@
 // tree, both from CGAL's Point_set_processing_3, then a global outward check.
 
 #include <CGAL/Point_set_skeletonization/internal/pipeline_data.h>
+#include <CGAL/Point_set_skeletonization/internal/constants.h>
 #include <CGAL/Point_set_skeletonization/internal/conversions.h>
 #include <CGAL/Point_set_skeletonization/internal/Neighbor_search.h>
 #include <CGAL/Point_set_skeletonization/internal/parallel_for.h>
@@ -34,7 +35,6 @@ struct Normal_estimation_result
 {
   std::vector<Vec3> normals;        // unit, outward where oriented
   std::vector<char> oriented;       // 0 for the points that the MST did not reach
-  std::size_t unoriented_count = 0;
   bool flipped_globally = false;
 };
 
@@ -77,7 +77,7 @@ template <class ConcurrencyTag>
 void propagate_orientation(const Neighbor_lists& neighbors, std::vector<Vec3>& normals, std::vector<char>& oriented)
 {
   const std::size_t n = normals.size();
-  const double similar = std::cos(30. * 3.14159265358979323846 / 180.);
+  const double similar = std::cos(propagation_similar_angle * 3.14159265358979323846 / 180.);
   std::vector<char> next = oriented;
   for(bool changed = true; changed;)
   {
@@ -182,7 +182,6 @@ void orient_normals(const std::vector<typename GT::Point_3>& points, const std::
     if(component.size() > largest) { largest = component.size(); result.flipped_globally = flipped; }
   }
   if(subset.size() < n) propagate_orientation<ConcurrencyTag>(neighbors, result.normals, result.oriented);
-  result.unoriented_count = std::size_t(std::count(result.oriented.begin(), result.oriented.end(), 0));
 }
 
 // PCA normals, then orient_normals (with `alongside`). `callback` follows CGAL's convention:

@@ -21,6 +21,7 @@
 #include <CGAL/Point_set_skeletonization/internal/Neighbor_search.h>
 #include <CGAL/Point_set_skeletonization/internal/parallel_for.h>
 #include <CGAL/Point_set_skeletonization/internal/pipeline_data.h>
+#include <CGAL/Point_set_skeletonization/internal/constants.h>
 
 #include <algorithm>
 #include <cmath>
@@ -112,10 +113,9 @@ Laplacian_weights compute_laplacian_weights(const std::vector<Vec3>& positions,
     for(std::size_t s = 0; s < count; ++s)
     {
       const std::size_t q = lw.neighbor[i * lw.k + s];
-      // h / |p_q - p_i| is capped at 4: random sampling puts some neighbours at a tiny
-      // fraction of the spacing, and their weights (up to 80 on man.off at 80k points) made
-      // the system ill-conditioned (392 CG iterations instead of 27) for no geometric reason.
-      const double w = (a[q] / a_sum) * (std::min)(4., h / (positions[q] - positions[i]).norm());
+      // h / |p_q - p_i| is capped (laplacian_weight_cap): the weights of neighbours at a
+      // tiny fraction of the spacing made the system ill-conditioned for no geometric reason.
+      const double w = (a[q] / a_sum) * (std::min)(laplacian_weight_cap, h / (positions[q] - positions[i]).norm());
       lw.weight[i * lw.k + s] = w;
       d += w;
     }

@@ -27,9 +27,9 @@
 #include <CGAL/Point_set_skeletonization/internal/Neighbor_search.h>
 #include <CGAL/Point_set_skeletonization/internal/parallel_for.h>
 #include <CGAL/Point_set_skeletonization/internal/pipeline_data.h>
+#include <CGAL/Point_set_skeletonization/internal/pair_length_reference.h>
 #include <CGAL/Point_set_skeletonization/internal/conversions.h>
 
-#include <CGAL/Simple_cartesian.h>
 
 #include <algorithm>
 #include <cmath>
@@ -50,14 +50,21 @@ enum class Pair_status : unsigned char {
 
 struct Relevant_point_settings
 {
-  double theta = -0.5;                 // condition (1)
-  double dead_zone = 0.05;             // epsilon_f
-  double tube_radius = 0;              // rho (absolute)
-  double spacing = 0;                  // h (absolute), the step of the ray march
-  std::size_t max_visits = 50000;      // limit of the incremental scan
-  double long_pair_factor = 1;         // gamma of the shifting stage: bounds the paper's scan
-  std::size_t reference_neighbors = 8; // k of the shifting stage's long-pair check
-  Point_set_skeletonization::Relevant_point_rule rule = Point_set_skeletonization::Relevant_point_rule::Ray_tube;
+  /// `spacing`: the average spacing of the points (absolute)
+  explicit Relevant_point_settings(const Parameters& p = Parameters(), double spacing = 0)
+    : theta(p.opposite_normal_threshold()), dead_zone(p.facet_dead_zone()),
+      tube_radius(p.tube_radius_factor() * spacing), spacing(spacing), max_visits(p.max_relevant_point_visits()),
+      long_pair_factor(p.long_pair_factor()), reference_neighbors(p.number_of_neighbors()), rule(p.relevant_point_rule())
+  {}
+
+  double theta;                     // condition (1)
+  double dead_zone;                 // epsilon_f
+  double tube_radius;               // rho (absolute)
+  double spacing;                   // h (absolute), the step of the ray march
+  std::size_t max_visits;           // limit of the incremental scan
+  double long_pair_factor;          // gamma of the long-pair rule: bounds the paper's scan
+  std::size_t reference_neighbors;  // k of the long-pair rule
+  Point_set_skeletonization::Relevant_point_rule rule;
 };
 
 // The relevant facets as a sign per axis: +1 (hi facet), -1 (lo facet) or 0 (none).
@@ -477,36 +484,26 @@ Relevant_point_result compute_relevant_points(const Neighbor_search<GT>& search,
   // The paper's scan, for the features without a tube point. With the Ray_tube rule, a pair
   // longer than long_pair_factor x the mean length of the k nearest tube pairs is all but
   // always rejected by the long-pair check of the shifting stage, so the scan stops there:
-  // on fat parts the paper's point lies beyond thousands of nearer points. Elephant at 320k
-  // points: 6 700 visits per scan -> a few hundred, relevant points 5.0 s -> 1.9 s, the same
-  // 6 498 centroids and skeleton.
-  std::vector<std::size_t> on_ray;
+  // on fat parts the paper's point lies beyond thousands of nearer points.
+  std::vector<Vec3> on_ray_positions;
+  std::vector<double> on_ray_lengths;
   for(std::size_t i = 0; i < features.size(); ++i)
-    if(result.status[i] == Pair_status::On_ray) on_ray.push_back(i);
-  typedef CGAL::Simple_cartesian<double> Local_kernel;
-  std::vector<Local_kernel::Point_3> on_ray_points;
-  on_ray_points.reserve(on_ray.size());
-  for(std::size_t i : on_ray)
-  {
-    const Vec3& p = positions[features[i]];
-    on_ray_points.emplace_back(p[0], p[1], p[2]);
-  }
-  const bool bounded = settings.rule == Point_set_skeletonization::Relevant_point_rule::Ray_tube && !on_ray.empty();
-  std::unique_ptr<const Neighbor_search<Local_kernel> > on_ray_search;  // not on no points
-  if(bounded) on_ray_search.reset(new Neighbor_search<Local_kernel>(on_ray_points));
+    if(result.status[i] == Pair_status::On_ray)
+    {
+      on_ray_positions.push_back(positions[features[i]]);
+      on_ray_lengths.push_back(result.pairs[i].length);
+    }
+  const bool bounded = settings.rule == Point_set_skeletonization::Relevant_point_rule::Ray_tube &&
+                       !on_ray_positions.empty();
+  std::unique_ptr<const Pair_length_reference> reference;  // not on no points
+  if(bounded) reference.reset(new Pair_length_reference(on_ray_positions, on_ray_lengths));
   parallel_for<ConcurrencyTag>(features.size(), [&](std::size_t i)
   {
     if(result.status[i] != Pair_status::No_relevant_point) return;
     double max_length = (std::numeric_limits<double>::max)();
-    if(bounded)
-    {
-      const Vec3& p = positions[features[i]];
-      thread_local std::vector<std::size_t> nb;
-      on_ray_search->k_nearest(Local_kernel::Point_3(p[0], p[1], p[2]), settings.reference_neighbors, nb);
-      double mean = 0;
-      for(std::size_t q : nb) mean += result.pairs[on_ray[q]].length;
-      max_length = 1.0 * settings.long_pair_factor * mean / double(nb.size());
-    }
+    double mean;
+    if(bounded && reference->mean_near(positions[features[i]], settings.reference_neighbors, mean))
+      max_length = settings.long_pair_factor * mean;
     result.status[i] = finder.find_nearest(features[i], feature_normals[i], max_length, result.pairs[i]);
   });
   return result;

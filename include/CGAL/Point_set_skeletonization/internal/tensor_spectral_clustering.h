@@ -19,11 +19,12 @@
 // depend on the concurrency tag.
 
 #include <CGAL/Point_set_skeletonization/Parameters.h>
+#include <CGAL/Point_set_skeletonization/internal/Disjoint_sets.h>
 #include <CGAL/Point_set_skeletonization/internal/Neighbor_search.h>
 #include <CGAL/Point_set_skeletonization/internal/parallel_for.h>
 #include <CGAL/Point_set_skeletonization/internal/pipeline_data.h>
+#include <CGAL/Point_set_skeletonization/internal/constants.h>
 
-#include <CGAL/Simple_cartesian.h>
 #include <CGAL/assertions.h>
 #include <CGAL/tags.h>
 
@@ -49,16 +50,23 @@ namespace internal {
 
 struct Spectral_clustering_settings
 {
-  double weights[3] = {0.7, 0.3, 0.3};   // omega: distance, normal angle, curvature slices
-  std::size_t min_clusters = 2;          // K_min
-  std::size_t max_clusters = 30;         // K_max is min(max_clusters, m / number_of_neighbors), at least min_clusters
-  std::size_t number_of_neighbors = 8;   // k; if m < 3k the stage is skipped: one cluster
-  std::size_t max_points = 3000;         // m_max: farthest-point subsample beyond this
-  std::size_t restarts = 10;             // k-means++ restarts
-  unsigned int seed = 0;
-  Tensor_reading reading = Tensor_reading::Slices;
-  Eigengap_rule rule = Eigengap_rule::Largest_gap;
-  double distance_sigma_scale = 1;       // sigma of the distance slice, in units of the mean distance
+  explicit Spectral_clustering_settings(const Parameters& p = Parameters())
+    : weights{p.distance_weight(), p.normal_variation_weight(), p.curvature_weight()},
+      min_clusters(p.min_clusters()), max_clusters(p.max_clusters()), number_of_neighbors(p.number_of_neighbors()),
+      max_points(p.max_spectral_points()), restarts(p.kmeans_restarts()), seed(p.random_seed()),
+      reading(p.tensor_reading()), rule(p.eigengap_rule()), distance_sigma_scale(p.distance_sigma_ratio())
+  {}
+
+  double weights[3];                 // omega: distance, normal angle, curvature slices
+  std::size_t min_clusters;          // K_min
+  std::size_t max_clusters;          // K_max is min(max_clusters, m / number_of_neighbors), at least min_clusters
+  std::size_t number_of_neighbors;   // k; if m < 3k the stage is skipped: one cluster
+  std::size_t max_points;            // m_max: farthest-point subsample beyond this
+  std::size_t restarts;              // k-means++ restarts
+  unsigned int seed;
+  Tensor_reading reading;
+  Eigengap_rule rule;
+  double distance_sigma_scale;       // sigma of the distance slice, in units of the mean distance
 };
 
 struct Spectral_clustering_result
@@ -73,18 +81,6 @@ struct Spectral_clustering_result
 };
 
 namespace spectral_clustering_helpers {
-
-typedef CGAL::Simple_cartesian<double> Search_kernel;
-typedef Search_kernel::Point_3 Search_point;
-
-inline std::vector<Search_point> to_search_points(const std::vector<Vec3>& positions)
-{
-  std::vector<Search_point> points;
-  points.reserve(positions.size());
-  for(const Vec3& p : positions)
-    points.push_back(Search_point(p.x(), p.y(), p.z()));
-  return points;
-}
 
 // Written out so that metric(i, j) and metric(j, i) are bitwise equal: W and L stay exactly
 // symmetric, which the symmetric eigensolvers assume.
@@ -293,6 +289,143 @@ inline double uniform_01(std::mt19937_64& rng)
   return double(rng() >> 11) * (1.0 / 9007199254740992.0);
 }
 
+/// the rows of a matrix (n x d) as points of k-means, stored row-major: the distance loops
+/// run over rows.
+class Kmeans_points
+{
+public:
+  explicit Kmeans_points(const Eigen::MatrixXd& Y)
+    : m_n(std::size_t(Y.rows())), m_d(std::size_t(Y.cols())), m_y(m_n * m_d)
+  {
+    for(std::size_t i = 0; i < m_n; ++i)
+      for(std::size_t a = 0; a < m_d; ++a) m_y[i * m_d + a] = Y(Eigen::Index(i), Eigen::Index(a));
+  }
+
+  std::size_t size() const { return m_n; }
+  std::size_t dimension() const { return m_d; }
+  const double* row(std::size_t i) const { return &m_y[i * m_d]; }
+
+  double squared_distance(const double* p, const double* q) const
+  {
+    double s = 0;
+    for(std::size_t a = 0; a < m_d; ++a) { const double t = p[a] - q[a]; s += t * t; }
+    return s;
+  }
+
+  /// k-means++: the first centre uniformly, each next one with probability proportional to
+  /// the squared distance to the nearest centre so far. `centres` holds K rows.
+  void seed_centres(std::size_t K, std::mt19937_64& rng, std::vector<double>& centres) const
+  {
+    const std::size_t n = m_n, d = m_d;
+    std::vector<bool> chosen(n, false);
+    std::vector<double> d2(n);
+    const std::size_t first = (std::min)(std::size_t(uniform_01(rng) * double(n)), n - 1);
+    chosen[first] = true;
+    std::copy(row(first), row(first) + d, centres.begin());
+    for(std::size_t i = 0; i < n; ++i) d2[i] = squared_distance(row(i), &centres[0]);
+    for(std::size_t c = 1; c < K; ++c)
+    {
+      const std::size_t pick = pick_by_squared_distance(d2, chosen, rng);
+      chosen[pick] = true;
+      std::copy(row(pick), row(pick) + d, centres.begin() + c * d);
+      for(std::size_t i = 0; i < n; ++i)
+        d2[i] = (std::min)(d2[i], squared_distance(row(i), &centres[c * d]));
+    }
+  }
+
+  /// the label of every point: its nearest centre (ties: the first).
+  template <class ConcurrencyTag>
+  void assign(const std::vector<double>& centres, std::size_t K, std::vector<std::size_t>& labels) const
+  {
+    parallel_for<ConcurrencyTag>(m_n, [&](std::size_t i) {
+      std::size_t best = 0;
+      double best_d = squared_distance(row(i), &centres[0]);
+      for(std::size_t c = 1; c < K; ++c)
+      {
+        const double dc = squared_distance(row(i), &centres[c * m_d]);
+        if(dc < best_d) { best_d = dc; best = c; }
+      }
+      labels[i] = best;
+    });
+  }
+
+  /// the centres as the means of their points; `count` receives the sizes.
+  void update_centres(const std::vector<std::size_t>& labels, std::vector<double>& centres,
+                      std::vector<std::size_t>& count) const
+  {
+    std::fill(centres.begin(), centres.end(), 0.);
+    std::fill(count.begin(), count.end(), 0);
+    for(std::size_t i = 0; i < m_n; ++i)
+    {
+      ++count[labels[i]];
+      for(std::size_t a = 0; a < m_d; ++a) centres[labels[i] * m_d + a] += m_y[i * m_d + a];
+    }
+    for(std::size_t c = 0; c < count.size(); ++c)
+      if(count[c] > 0)
+        for(std::size_t a = 0; a < m_d; ++a) centres[c * m_d + a] /= double(count[c]);
+  }
+
+  /// reseeds each empty cluster with the point farthest from its centre, taken from a
+  /// cluster that keeps at least one point.
+  void reseed_empty_clusters(std::vector<std::size_t>& labels, std::vector<double>& centres,
+                             std::vector<std::size_t>& count) const
+  {
+    for(std::size_t c = 0; c < count.size(); ++c)
+    {
+      if(count[c] > 0) continue;
+      std::size_t far = m_n;
+      double far_d = -1;
+      for(std::size_t i = 0; i < m_n; ++i)
+      {
+        if(count[labels[i]] < 2) continue;
+        const double di = squared_distance(row(i), &centres[labels[i] * m_d]);
+        if(di > far_d) { far_d = di; far = i; }
+      }
+      if(far == m_n) break;
+      labels[far] = c;
+      update_centres(labels, centres, count);
+    }
+  }
+
+  double inertia(const std::vector<std::size_t>& labels, const std::vector<double>& centres) const
+  {
+    double sum = 0;
+    for(std::size_t i = 0; i < m_n; ++i) sum += squared_distance(row(i), &centres[labels[i] * m_d]);
+    return sum;
+  }
+
+private:
+  // a point drawn with probability proportional to d2; when every point sits on a centre,
+  // the first point not chosen yet
+  std::size_t pick_by_squared_distance(const std::vector<double>& d2, const std::vector<bool>& chosen,
+                                       std::mt19937_64& rng) const
+  {
+    double total = 0;
+    for(std::size_t i = 0; i < m_n; ++i) total += d2[i];
+    std::size_t pick = m_n;
+    if(total > 0)
+    {
+      const double target = uniform_01(rng) * total;
+      double cumulative = 0;
+      std::size_t last_positive = m_n;
+      for(std::size_t i = 0; i < m_n; ++i)
+      {
+        if(d2[i] <= 0) continue;
+        last_positive = i;
+        cumulative += d2[i];
+        if(cumulative > target) { pick = i; break; }
+      }
+      if(pick == m_n) pick = last_positive;
+    }
+    else
+      for(std::size_t i = 0; i < m_n; ++i) if(!chosen[i]) { pick = i; break; }
+    return pick;
+  }
+
+  std::size_t m_n, m_d;
+  std::vector<double> m_y;
+};
+
 /// k-means on the rows of `Y` (n x d): k-means++ seeding with std::mt19937_64(seed + r) for
 /// r < restarts, at most `max_iterations` Lloyd iterations, the lowest inertia kept (ties: the
 /// first restart). An empty cluster takes the point farthest from its centre.
@@ -300,121 +433,29 @@ template <class ConcurrencyTag>
 std::vector<std::size_t> kmeans(const Eigen::MatrixXd& Y, std::size_t K, std::size_t restarts,
                                 unsigned int seed, std::size_t max_iterations = 300)
 {
-  const std::size_t n = std::size_t(Y.rows()), d = std::size_t(Y.cols());
+  const std::size_t n = std::size_t(Y.rows());
   std::vector<std::size_t> best_labels(n, 0);
   if(n == 0 || K <= 1) return best_labels;
   K = (std::min)(K, n);
-
-  // Row-major copy: the distance loops run over rows.
-  std::vector<double> y(n * d);
-  for(std::size_t i = 0; i < n; ++i)
-    for(std::size_t a = 0; a < d; ++a) y[i * d + a] = Y(Eigen::Index(i), Eigen::Index(a));
-
-  auto squared_distance = [&](const double* p, const double* q) {
-    double s = 0;
-    for(std::size_t a = 0; a < d; ++a) { const double t = p[a] - q[a]; s += t * t; }
-    return s;
-  };
+  const Kmeans_points points(Y);
 
   double best_inertia = (std::numeric_limits<double>::infinity)();
-  std::vector<double> centres(K * d), d2(n);
+  std::vector<double> centres(K * points.dimension());
   std::vector<std::size_t> labels(n), new_labels(n), count(K);
-
   for(std::size_t r = 0; r < (std::max)(restarts, std::size_t(1)); ++r)
   {
     std::mt19937_64 rng(std::uint64_t(seed) + std::uint64_t(r));
-
-    // k-means++ seeding
-    std::vector<bool> chosen(n, false);
-    std::size_t first = (std::min)(std::size_t(uniform_01(rng) * double(n)), n - 1);
-    chosen[first] = true;
-    std::copy(y.begin() + first * d, y.begin() + (first + 1) * d, centres.begin());
-    for(std::size_t i = 0; i < n; ++i) d2[i] = squared_distance(&y[i * d], &centres[0]);
-    for(std::size_t c = 1; c < K; ++c)
-    {
-      double total = 0;
-      for(std::size_t i = 0; i < n; ++i) total += d2[i];
-      std::size_t pick = n;
-      if(total > 0)
-      {
-        const double target = uniform_01(rng) * total;
-        double cumulative = 0;
-        std::size_t last_positive = n;
-        for(std::size_t i = 0; i < n; ++i)
-        {
-          if(d2[i] <= 0) continue;
-          last_positive = i;
-          cumulative += d2[i];
-          if(cumulative > target) { pick = i; break; }
-        }
-        if(pick == n) pick = last_positive;
-      }
-      else
-      {
-        // every point sits on a centre: take the first point not chosen yet
-        for(std::size_t i = 0; i < n; ++i) if(!chosen[i]) { pick = i; break; }
-      }
-      chosen[pick] = true;
-      std::copy(y.begin() + pick * d, y.begin() + (pick + 1) * d, centres.begin() + c * d);
-      for(std::size_t i = 0; i < n; ++i)
-        d2[i] = (std::min)(d2[i], squared_distance(&y[i * d], &centres[c * d]));
-    }
-
-    auto assign = [&](std::vector<std::size_t>& out) {
-      parallel_for<ConcurrencyTag>(n, [&](std::size_t i) {
-        std::size_t best = 0;
-        double best_d = squared_distance(&y[i * d], &centres[0]);
-        for(std::size_t c = 1; c < K; ++c)
-        {
-          const double dc = squared_distance(&y[i * d], &centres[c * d]);
-          if(dc < best_d) { best_d = dc; best = c; }
-        }
-        out[i] = best;
-        d2[i] = best_d;
-      });
-    };
-    auto update_centres = [&]() {
-      std::fill(centres.begin(), centres.end(), 0.);
-      std::fill(count.begin(), count.end(), 0);
-      for(std::size_t i = 0; i < n; ++i)
-      {
-        ++count[labels[i]];
-        for(std::size_t a = 0; a < d; ++a) centres[labels[i] * d + a] += y[i * d + a];
-      }
-      for(std::size_t c = 0; c < K; ++c)
-        if(count[c] > 0)
-          for(std::size_t a = 0; a < d; ++a) centres[c * d + a] /= double(count[c]);
-    };
-
-    assign(labels);
+    points.seed_centres(K, rng, centres);
+    points.assign<ConcurrencyTag>(centres, K, labels);
     for(std::size_t it = 0; it < max_iterations; ++it)
     {
-      update_centres();
-      // Reseed empty clusters with the point farthest from its centre, taken from a
-      // cluster that keeps at least one point.
-      for(std::size_t c = 0; c < K; ++c)
-      {
-        if(count[c] > 0) continue;
-        std::size_t far = n;
-        double far_d = -1;
-        for(std::size_t i = 0; i < n; ++i)
-        {
-          if(count[labels[i]] < 2) continue;
-          const double di = squared_distance(&y[i * d], &centres[labels[i] * d]);
-          if(di > far_d) { far_d = di; far = i; }
-        }
-        if(far == n) break;
-        labels[far] = c;
-        update_centres();
-      }
-      assign(new_labels);
+      points.update_centres(labels, centres, count);
+      points.reseed_empty_clusters(labels, centres, count);
+      points.assign<ConcurrencyTag>(centres, K, new_labels);
       if(new_labels == labels) break;
       labels.swap(new_labels);
     }
-
-    double inertia = 0;
-    for(std::size_t i = 0; i < n; ++i)
-      inertia += squared_distance(&y[i * d], &centres[labels[i] * d]);
+    const double inertia = points.inertia(labels, centres);
     if(inertia < best_inertia)
     {
       best_inertia = inertia;
@@ -514,8 +555,7 @@ std::vector<std::size_t> split_clusters_spatially(const std::vector<Vec3>& posit
   if(m == 0) return labels;
   if(m == 1) { number_of_groups = 1; return labels; }
 
-  const std::vector<Search_point> points = to_search_points(positions);
-  Neighbor_search<Search_kernel> search(points);
+  const Position_search search(positions);
 
   std::vector<double> nearest_distance(m);
   parallel_for<ConcurrencyTag>(m, [&](std::size_t i) {
@@ -526,30 +566,25 @@ std::vector<std::size_t> split_clusters_spatially(const std::vector<Vec3>& posit
   std::vector<double> sorted = nearest_distance;
   std::sort(sorted.begin(), sorted.end());
   const double median = (m % 2 == 1) ? sorted[m / 2] : 0.5 * (sorted[m / 2 - 1] + sorted[m / 2]);
-  const double radius = 3. * median;
+  const double radius = group_link_factor * median;
 
-  // Union-find; the partition it yields does not depend on the order of the unions.
-  std::vector<std::size_t> parent(m);
-  for(std::size_t i = 0; i < m; ++i) parent[i] = i;
-  auto find = [&](std::size_t i) {
-    while(parent[i] != i) { parent[i] = parent[parent[i]]; i = parent[i]; }
-    return i;
-  };
+  // The partition does not depend on the order of the unions, and the numbering by first
+  // appearance not on the representatives.
+  Disjoint_sets sets(m);
   std::vector<std::size_t> in_range;
   for(std::size_t i = 0; i < m; ++i)
   {
     const double reach = radii.empty() ? radius : (std::max)(radius, radii[i]);
-    search.within_radius(points[i], reach, in_range);
+    search.within_radius(positions[i], reach, in_range);
     for(std::size_t j : in_range)
     {
       if(j <= i || cluster_labels[j] != cluster_labels[i]) continue;
       if(!radii.empty() && euclidean_distance(positions[i], positions[j]) > (std::max)(radius, (std::min)(radii[i], radii[j])))
         continue;
-      const std::size_t a = find(i), b = find(j);
-      if(a != b) parent[(std::max)(a, b)] = (std::min)(a, b);
+      sets.unite(i, j);
     }
   }
-  for(std::size_t i = 0; i < m; ++i) labels[i] = find(i);
+  for(std::size_t i = 0; i < m; ++i) labels[i] = sets.find(i);
 
   number_of_groups = renumber_by_first_appearance(labels);
   return labels;
@@ -568,6 +603,170 @@ inline void winsorize(std::vector<double>& values)
   std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(sorted.size() / 2), sorted.end());
   const double spread = 3 * 1.4826 * sorted[sorted.size() / 2];
   for(double& v : values) v = (std::min)(median + spread, (std::max)(median - spread, v));
+}
+
+// The centroids that are clustered (all of them, or a farthest-point sample) and what the
+// three slices measure: positions, normal lines and winsorized curvatures.
+struct Clustered_centroids
+{
+  std::vector<std::size_t> sample;   // indices of the clustered centroids, increasing
+  std::vector<Vec3> positions, normals;
+  std::vector<double> curvatures;
+
+  std::size_t size() const { return sample.size(); }
+};
+
+template <class ConcurrencyTag>
+Clustered_centroids select_centroids(const std::vector<Vec3>& positions, const std::vector<Vec3>& normals,
+                                     const std::vector<double>& curvatures, std::size_t max_points)
+{
+  Clustered_centroids set;
+  const std::size_t m = positions.size();
+  if(m > max_points)
+    set.sample = farthest_point_sample<ConcurrencyTag>(positions, max_points);
+  else
+    for(std::size_t i = 0; i < m; ++i) set.sample.push_back(i);
+  for(std::size_t i : set.sample)
+  {
+    set.positions.push_back(positions[i]);
+    set.normals.push_back(normals[i]);
+    set.curvatures.push_back(curvatures[i]);
+  }
+  winsorize(set.curvatures);
+  return set;
+}
+
+// Slice t of the affinity tensor, normalised (false: it carries no information).
+template <class ConcurrencyTag>
+bool build_slice(const Clustered_centroids& set, int t, double distance_sigma_scale, Eigen::MatrixXd& L)
+{
+  const std::size_t s = set.size();
+  if(t == 0)
+    return build_normalized_affinity<ConcurrencyTag>(s, [&](std::size_t i, std::size_t j) {
+      return euclidean_distance(set.positions[i], set.positions[j]); }, L, distance_sigma_scale);
+  if(t == 1)
+    return build_normalized_affinity<ConcurrencyTag>(s, [&](std::size_t i, std::size_t j) {
+      return line_angle(set.normals[i], set.normals[j]); }, L);
+  return build_normalized_affinity<ConcurrencyTag>(s, [&](std::size_t i, std::size_t j) {
+    return std::abs(set.curvatures[i] - set.curvatures[j]); }, L);
+}
+
+// The spectral space: eigenvectors of the slices, and the (slice, column) of each chosen one.
+struct Spectral_space
+{
+  std::vector<Eigen::MatrixXd> vectors = std::vector<Eigen::MatrixXd>(3);
+  std::vector<std::pair<int, Eigen::Index>> chosen;
+};
+
+// Each frontal slice decomposed on its own; the spectra pooled, weighted and normalised. The
+// slices are independent and each eigensolver is sequential: they run as tasks.
+template <class ConcurrencyTag>
+void read_slices(const Clustered_centroids& set, const Spectral_clustering_settings& settings,
+                 std::size_t K_min, std::size_t K_max, Spectral_clustering_result& result, Spectral_space& space)
+{
+  const std::size_t p = K_max + 1;
+  std::vector<Eigen::VectorXd> slice_values(3);
+  std::vector<char> built(3, 0), fallback(3, 0);
+  run_tasks<ConcurrencyTag>(3, [&](std::size_t t)
+  {
+    if(!(settings.weights[t] > 0)) return;
+    Eigen::MatrixXd L;
+    if(!build_slice<ConcurrencyTag>(set, int(t), settings.distance_sigma_scale, L)) return;
+    fallback[t] = top_eigenpairs(L, p, slice_values[t], space.vectors[t]);
+    built[t] = 1;
+  });
+  struct Pooled { double value; int slice; Eigen::Index index; };
+  std::vector<Pooled> pooled;
+  for(int t = 0; t < 3; ++t)
+  {
+    if(!built[t]) continue;
+    if(fallback[t]) result.dense_fallback = true;
+    const Eigen::VectorXd& values = slice_values[t];
+    const double w = settings.weights[t];
+    const double first = values[0];
+    // Slices 2 and 3 lose their trivial pair: it duplicates slice 1's trivial direction.
+    for(Eigen::Index i = (t == 0 ? 0 : 1); i < values.size(); ++i)
+      pooled.push_back(Pooled{w * values[i] / first, t, i});
+  }
+  std::sort(pooled.begin(), pooled.end(), [](const Pooled& a, const Pooled& b) {
+    if(a.value != b.value) return a.value > b.value;
+    if(a.slice != b.slice) return a.slice < b.slice;
+    return a.index < b.index;
+  });
+  for(const Pooled& e : pooled) result.pooled_eigenvalues.push_back(e.value);
+  result.K = choose_number_of_clusters(result.pooled_eigenvalues, K_min, K_max, settings.rule);
+  for(std::size_t c = 0; c < result.K && c < pooled.size(); ++c)
+    space.chosen.push_back(std::make_pair(pooled[c].slice, pooled[c].index));
+}
+
+// Mode-1 unfolding: its left singular vectors are the eigenvectors of
+// S = sum_t omega_t^2 (L^t)^2, so every informative slice is kept at once.
+template <class ConcurrencyTag>
+void read_mode1_unfolding(const Clustered_centroids& set, const Spectral_clustering_settings& settings,
+                          std::size_t K_min, std::size_t K_max, Spectral_clustering_result& result,
+                          Spectral_space& space)
+{
+  const std::size_t p = K_max + 1;
+  std::vector<Eigen::MatrixXd> slices(3);
+  std::vector<const Eigen::MatrixXd*> used;
+  std::vector<double> used_weights;
+  for(int t = 0; t < 3; ++t)
+  {
+    const double w = settings.weights[t];
+    if(!(w > 0)) continue;
+    if(!build_slice<ConcurrencyTag>(set, t, settings.distance_sigma_scale, slices[t])) continue;
+    used.push_back(&slices[t]);
+    used_weights.push_back(w);
+  }
+  if(used.empty()) return;
+  Mode1_gram_operator op(used, used_weights);
+  Eigen::VectorXd values;
+  if(!spectra_top_eigenpairs(op, set.size(), p, values, space.vectors[0]))
+  {
+    result.dense_fallback = true;
+    dense_top_eigenpairs(op.dense(), p, values, space.vectors[0]);
+  }
+  // singular values of the unfolding, normalised by the first
+  const double first = std::sqrt((std::max)(values[0], 0.));
+  for(Eigen::Index i = 0; i < values.size(); ++i)
+    result.pooled_eigenvalues.push_back(first > 0 ? std::sqrt((std::max)(values[i], 0.)) / first : 0.);
+  result.K = choose_number_of_clusters(result.pooled_eigenvalues, K_min, K_max, settings.rule);
+  for(std::size_t c = 0; c < result.K && Eigen::Index(c) < values.size(); ++c)
+    space.chosen.push_back(std::make_pair(0, Eigen::Index(c)));
+}
+
+// k-means in the spectral space: the chosen eigenvectors as columns, neither scaled nor
+// normalised. One cluster when fewer than K columns were found.
+template <class ConcurrencyTag>
+std::vector<std::size_t> cluster_spectral_space(const Spectral_space& space, std::size_t s,
+                                                const Spectral_clustering_settings& settings,
+                                                Spectral_clustering_result& result)
+{
+  if(result.K <= 1 || space.chosen.size() != result.K)
+  {
+    result.K = 1;
+    return std::vector<std::size_t>(s, 0);
+  }
+  Eigen::MatrixXd V(Eigen::Index(s), Eigen::Index(result.K));
+  for(std::size_t c = 0; c < space.chosen.size(); ++c)
+    V.col(Eigen::Index(c)) = space.vectors[space.chosen[c].first].col(space.chosen[c].second);
+  return kmeans<ConcurrencyTag>(V, result.K, settings.restarts, settings.seed);
+}
+
+// the labels of all centroids from those of the sample: each takes that of its nearest
+// sample point, and the sample keeps its own
+template <class ConcurrencyTag>
+std::vector<std::size_t> labels_from_sample(const std::vector<Vec3>& positions, const Clustered_centroids& set,
+                                            const std::vector<std::size_t>& sample_labels)
+{
+  if(set.size() == positions.size()) return sample_labels;
+  std::vector<std::size_t> labels(positions.size());
+  const Position_search search(set.positions);
+  parallel_for<ConcurrencyTag>(positions.size(), [&](std::size_t i) {
+    labels[i] = sample_labels[search.nearest(positions[i])];
+  });
+  for(std::size_t a = 0; a < set.size(); ++a) labels[set.sample[a]] = sample_labels[a];
+  return labels;
 }
 
 } // namespace spectral_clustering_helpers
@@ -601,143 +800,24 @@ Spectral_clustering_result cluster_centroids_spectrally(const std::vector<Vec3>&
 
   if(m >= 3 * k)
   {
-    // The clustered set: all centroids, or a farthest-point sample of them.
-    std::vector<std::size_t> sample;
-    const std::size_t max_points = (std::max)(settings.max_points, 3 * k);
-    if(m > max_points)
-      sample = h::farthest_point_sample<ConcurrencyTag>(positions, max_points);
-    else
-      for(std::size_t i = 0; i < m; ++i) sample.push_back(i);
-    const std::size_t s = sample.size();
+    const h::Clustered_centroids set =
+      h::select_centroids<ConcurrencyTag>(positions, normals, curvatures, (std::max)(settings.max_points, 3 * k));
+    const std::size_t s = set.size();
     result.sample_size = s;
-
-    std::vector<Vec3> sp(s), sn(s);
-    std::vector<double> sh(s);
-    for(std::size_t a = 0; a < s; ++a)
-    {
-      sp[a] = positions[sample[a]];
-      sn[a] = normals[sample[a]];
-      sh[a] = curvatures[sample[a]];
-    }
-    h::winsorize(sh);
 
     // p = K_max + 1 eigenpairs, and p < s as Lanczos needs.
     std::size_t K_max = (std::min)(settings.max_clusters, s / k);
     K_max = (std::max)(K_max, settings.min_clusters);
     K_max = (std::max)(std::size_t(1), (std::min)(K_max, s - 2));
     const std::size_t K_min = (std::max)(std::size_t(1), (std::min)(settings.min_clusters, K_max));
-    const std::size_t p = K_max + 1;
 
-    auto build_slice = [&](int t, Eigen::MatrixXd& L) -> bool {
-      if(t == 0)
-        return h::build_normalized_affinity<ConcurrencyTag>(s, [&](std::size_t i, std::size_t j) {
-          return h::euclidean_distance(sp[i], sp[j]); }, L, settings.distance_sigma_scale);
-      if(t == 1)
-        return h::build_normalized_affinity<ConcurrencyTag>(s, [&](std::size_t i, std::size_t j) {
-          return h::line_angle(sn[i], sn[j]); }, L);
-      return h::build_normalized_affinity<ConcurrencyTag>(s, [&](std::size_t i, std::size_t j) {
-        return std::abs(sh[i] - sh[j]); }, L);
-    };
-
-    // The columns of the spectral space, as (slice, column) of the stored eigenvectors.
-    std::vector<Eigen::MatrixXd> slice_vectors(3);
-    std::vector<std::pair<int, Eigen::Index>> chosen;
-
+    h::Spectral_space space;
     if(settings.reading == Tensor_reading::Slices)
-    {
-      // The slices are independent, and each eigensolver is sequential: they run as tasks.
-      std::vector<Eigen::VectorXd> slice_values(3);
-      std::vector<char> built(3, 0), fallback(3, 0);
-      run_tasks<ConcurrencyTag>(3, [&](std::size_t t)
-      {
-        if(!(settings.weights[t] > 0)) return;
-        Eigen::MatrixXd L;
-        if(!build_slice(int(t), L)) return;
-        fallback[t] = h::top_eigenpairs(L, p, slice_values[t], slice_vectors[t]);
-        built[t] = 1;
-      });
-      struct Pooled { double value; int slice; Eigen::Index index; };
-      std::vector<Pooled> pooled;
-      for(int t = 0; t < 3; ++t)
-      {
-        if(!built[t]) continue;
-        if(fallback[t]) result.dense_fallback = true;
-        const Eigen::VectorXd& values = slice_values[t];
-        const double w = settings.weights[t];
-        const double first = values[0];
-        // Slices 2 and 3 lose their trivial pair: it duplicates slice 1's trivial direction.
-        for(Eigen::Index i = (t == 0 ? 0 : 1); i < values.size(); ++i)
-          pooled.push_back(Pooled{w * values[i] / first, t, i});
-      }
-      std::sort(pooled.begin(), pooled.end(), [](const Pooled& a, const Pooled& b) {
-        if(a.value != b.value) return a.value > b.value;
-        if(a.slice != b.slice) return a.slice < b.slice;
-        return a.index < b.index;
-      });
-      for(const Pooled& e : pooled) result.pooled_eigenvalues.push_back(e.value);
-      result.K = h::choose_number_of_clusters(result.pooled_eigenvalues, K_min, K_max, settings.rule);
-      for(std::size_t c = 0; c < result.K && c < pooled.size(); ++c)
-        chosen.push_back(std::make_pair(pooled[c].slice, pooled[c].index));
-    }
+      h::read_slices<ConcurrencyTag>(set, settings, K_min, K_max, result, space);
     else
-    {
-      // Mode-1 unfolding: its left singular vectors are the eigenvectors of
-      // S = sum_t omega_t^2 (L^t)^2, so every informative slice is kept at once.
-      std::vector<Eigen::MatrixXd> slices(3);
-      std::vector<const Eigen::MatrixXd*> used;
-      std::vector<double> used_weights;
-      for(int t = 0; t < 3; ++t)
-      {
-        const double w = settings.weights[t];
-        if(!(w > 0)) continue;
-        if(!build_slice(t, slices[t])) continue;
-        used.push_back(&slices[t]);
-        used_weights.push_back(w);
-      }
-      if(!used.empty())
-      {
-        h::Mode1_gram_operator op(used, used_weights);
-        Eigen::VectorXd values;
-        if(!h::spectra_top_eigenpairs(op, s, p, values, slice_vectors[0]))
-        {
-          result.dense_fallback = true;
-          h::dense_top_eigenpairs(op.dense(), p, values, slice_vectors[0]);
-        }
-        // singular values of the unfolding, normalised by the first
-        const double first = std::sqrt((std::max)(values[0], 0.));
-        for(Eigen::Index i = 0; i < values.size(); ++i)
-          result.pooled_eigenvalues.push_back(first > 0 ? std::sqrt((std::max)(values[i], 0.)) / first : 0.);
-        result.K = h::choose_number_of_clusters(result.pooled_eigenvalues, K_min, K_max, settings.rule);
-        for(std::size_t c = 0; c < result.K && Eigen::Index(c) < values.size(); ++c)
-          chosen.push_back(std::make_pair(0, Eigen::Index(c)));
-      }
-    }
-
-    std::vector<std::size_t> sample_labels(s, 0);
-    if(result.K > 1 && chosen.size() == result.K)
-    {
-      // The spectral space: the chosen eigenvectors as columns, neither scaled nor normalised.
-      Eigen::MatrixXd V(Eigen::Index(s), Eigen::Index(result.K));
-      for(std::size_t c = 0; c < chosen.size(); ++c)
-        V.col(Eigen::Index(c)) = slice_vectors[chosen[c].first].col(chosen[c].second);
-      sample_labels = h::kmeans<ConcurrencyTag>(V, result.K, settings.restarts, settings.seed);
-    }
-    else
-      result.K = 1;
-
-    if(s == m)
-      result.cluster_labels = sample_labels;
-    else
-    {
-      // Every other centroid takes the label of its nearest sample point.
-      const std::vector<h::Search_point> sample_points = h::to_search_points(sp);
-      Neighbor_search<h::Search_kernel> search(sample_points);
-      const std::vector<h::Search_point> all_points = h::to_search_points(positions);
-      parallel_for<ConcurrencyTag>(m, [&](std::size_t i) {
-        result.cluster_labels[i] = sample_labels[search.nearest(all_points[i])];
-      });
-      for(std::size_t a = 0; a < s; ++a) result.cluster_labels[sample[a]] = sample_labels[a];
-    }
+      h::read_mode1_unfolding<ConcurrencyTag>(set, settings, K_min, K_max, result, space);
+    const std::vector<std::size_t> sample_labels = h::cluster_spectral_space<ConcurrencyTag>(space, s, settings, result);
+    result.cluster_labels = h::labels_from_sample<ConcurrencyTag>(positions, set, sample_labels);
     h::renumber_by_first_appearance(result.cluster_labels);
   }
 

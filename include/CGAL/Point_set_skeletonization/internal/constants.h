@@ -1,0 +1,77 @@
+// Copyright (c) 2026 Point_set_skeletonization contributors.
+// All rights reserved.
+// This file is part of Point_set_skeletonization, a CGAL-style package (not part of CGAL).
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s) : Point_set_skeletonization developers
+
+
+#ifndef CGAL_POINT_SET_SKELETONIZATION_INTERNAL_CONSTANTS_H
+#define CGAL_POINT_SET_SKELETONIZATION_INTERNAL_CONSTANTS_H
+
+// The fixed constants that decide behaviour without being settings, each with the reason
+// for its value. Lengths are in average point spacings where they say so.
+
+#include <cstddef>
+
+namespace CGAL {
+namespace Point_set_skeletonization {
+namespace internal {
+
+// Input
+
+/// near duplicates are points in one cell of a grid of this fraction of the box diagonal:
+/// far below any sampling, yet enough to keep 1/|p_j - p_i| of Eq. (3) finite
+constexpr double duplicate_cell_fraction = 1e-9;
+/// a cloud is flat (no volume, no cross-section) when its smallest covariance eigenvalue is
+/// below this fraction of the largest
+constexpr double flatness_ratio = 1e-8;
+/// the local spacing of a point is its mean distance to this many nearest points
+constexpr std::size_t spacing_neighbors = 6;
+
+// Normals
+
+/// given normals are oriented again when more than this share of neighbour pairs point to
+/// opposite sides: scans often come with normals of arbitrary sign
+constexpr double input_normal_disagreement = 0.05;
+/// propagation takes the sign of a neighbour whose normal is within this angle (degrees)
+/// of its own line, which keeps it on its own sheet where two sheets are close
+constexpr double propagation_similar_angle = 30;
+/// the Laplacian weight h / |p_q - p_i| of the normal optimisation is capped here: random
+/// sampling puts some neighbours at a tiny distance, and one of them would dominate
+constexpr double laplacian_weight_cap = 4;
+
+// Thin parts
+
+/// a pair shorter than this many spacings crosses a part only a few points thick
+constexpr double thin_pair_spacings = 3;
+/// the shape is flagged as thin when more than this share of the pairs are thin ...
+constexpr double thin_pair_share = 0.2;
+/// ... or when more than this share of the feature points find no opposite side
+constexpr double unpaired_feature_share = 0.5;
+/// the surface fallback's balls have this radius in spacings: wider than a plate that the
+/// orientation cannot resolve (about 3 spacings thick with the default neighbourhood)
+constexpr double surface_fallback_radius_factor = 4;
+
+// Clustering
+
+/// two centroids of one spectral cluster are in one group when closer than this many times
+/// the median nearest-neighbour distance of the centroids (or than their local radius)
+constexpr double group_link_factor = 3;
+/// a region this many times wider than the median region spans a gap (the two sides of a
+/// U), and region growing restarts elsewhere
+constexpr double region_jump_factor = 3;
+
+// Graph
+
+/// a loop is closed only where the way round through the graph is this many times longer
+/// than the gap: a real handle, not a fold between two tips of one junction or a fingertip
+/// against the palm
+constexpr double loop_graph_distance_ratio = 8;
+
+} // namespace internal
+} // namespace Point_set_skeletonization
+} // namespace CGAL
+
+#endif // CGAL_POINT_SET_SKELETONIZATION_INTERNAL_CONSTANTS_H
