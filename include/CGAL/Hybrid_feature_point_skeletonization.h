@@ -331,7 +331,7 @@ public:
       switch(s)
       {
         case Pair_status::On_ray: ++m_stats.pairs_on_ray; break;
-        case Pair_status::Fallback: ++m_stats.pairs_fallback; break;
+        case Pair_status::Nearest: ++m_stats.pairs_fallback; break;
         case Pair_status::No_facet: ++m_stats.pairs_without_facet; break;
         default: ++m_stats.pairs_without_relevant_point; break;
       }
@@ -354,7 +354,7 @@ public:
     for(std::size_t i = 0; i < nf; ++i)
     {
       const std::size_t f = m_features.indices[i];
-      valid[i] = m_pairs.status[i] == Pair_status::On_ray || m_pairs.status[i] == Pair_status::Fallback;
+      valid[i] = m_pairs.status[i] == Pair_status::On_ray || m_pairs.status[i] == Pair_status::Nearest;
       normals[i] = m_optimized_normals[f];
       curvatures[i] = m_curvature[f];
     }

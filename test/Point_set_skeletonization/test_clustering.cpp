@@ -189,10 +189,11 @@ TEST_CASE("three Gaussian blobs 10 sigma apart give K = 3 and full purity", "[sp
   CHECK(std::is_sorted(r.pooled_eigenvalues.rbegin(), r.pooled_eigenvalues.rend()));
 }
 
-TEST_CASE("a Y of three arms gives K = 3 with each cluster from one arm", "[spectral]")
+TEST_CASE("with the paper's sigma, a Y of three arms gives K = 3 with each cluster from one arm", "[spectral]")
 {
   const Cloud c = y_shape(7);
-  const I::Spectral_clustering_result r = cluster(c);
+  I::Spectral_clustering_settings paper_sigma(PSS::Parameters().distance_sigma_ratio(1));
+  const I::Spectral_clustering_result r = cluster(c, paper_sigma);
   CHECK(r.K == 3);
   std::map<std::size_t, std::size_t> majority;
   const double purity = worst_purity(r.cluster_labels, c.truth, &majority);
@@ -211,6 +212,25 @@ TEST_CASE("a Y of three arms gives K = 3 with each cluster from one arm", "[spec
   for(const auto& m : majority) arms.insert(m.second);
   CHECK(arms.size() == 3);
   CHECK(r.number_of_groups >= 3);
+}
+
+TEST_CASE("with the default sigma, the three ends of a Y fall in three clusters", "[spectral]")
+{
+  // The sharper distance slice also cuts the arms along their length (the junction becomes
+  // a cluster of its own), which the region growing that follows does not mind; what must
+  // hold is that the arms are told apart.
+  const Cloud c = y_shape(7);
+  const I::Spectral_clustering_result r = cluster(c);
+  CHECK(r.K >= 3);
+  CHECK(r.K <= 6);
+  const std::size_t per_arm = c.positions.size() / 3;
+  std::set<std::size_t> ends;
+  for(std::size_t a = 0; a < 3; ++a) ends.insert(r.cluster_labels[(a + 1) * per_arm - 1]);
+  CHECK(ends.size() == 3);
+  // each arm's outer half is one cluster
+  for(std::size_t a = 0; a < 3; ++a)
+    for(std::size_t i = a * per_arm + per_arm / 2; i < (a + 1) * per_arm; ++i)
+      CHECK(r.cluster_labels[i] == r.cluster_labels[(a + 1) * per_arm - 1]);
 }
 
 TEST_CASE("a constant slice gives the same labels as omitting it", "[spectral]")
@@ -442,6 +462,13 @@ std::vector<I::Centroid> collinear(std::size_t n)
   return centroids_at(p);
 }
 
+// The pass mechanics are tested with the paper's stop rule (Eq. 4), whose outcome on these
+// centroids is known exactly; the default rule has tests of its own.
+I::Region_growing_settings density_rule(double box_volume = 1)
+{
+  return I::Region_growing_settings(PSS::Parameters().region_growing_stop(PSS::Region_growing_stop::Density), box_volume);
+}
+
 std::vector<std::vector<std::size_t>> partition_of(const std::vector<I::Skeletal_point>& s)
 {
   std::vector<std::vector<std::size_t>> p;
@@ -456,7 +483,7 @@ TEST_CASE("64 collinear points give 8 contiguous regions and no second pass", "[
   const std::vector<I::Centroid> c = collinear(64);
   I::Region_growing_statistics st;
   const std::vector<I::Skeletal_point> s =
-    I::grow_regions(c, std::vector<std::size_t>(64, 0), I::Region_growing_settings(), &st);
+    I::grow_regions(c, std::vector<std::size_t>(64, 0), density_rule(), &st);
   REQUIRE(s.size() == 8);
   for(std::size_t j = 0; j < 8; ++j)
   {
@@ -477,7 +504,7 @@ TEST_CASE("67 collinear points: the 3 residual points join the end region", "[re
 {
   const std::vector<I::Centroid> c = collinear(67);
   const std::vector<I::Skeletal_point> s =
-    I::grow_regions(c, std::vector<std::size_t>(67, 0), I::Region_growing_settings());
+    I::grow_regions(c, std::vector<std::size_t>(67, 0), density_rule());
   REQUIRE(s.size() == 8);
   for(std::size_t j = 0; j < 7; ++j) CHECK(s[j].position.x() == 3.5 + 8. * double(j));
   CHECK(s[7].members.size() == 11);
@@ -491,7 +518,7 @@ TEST_CASE("12 points: kept as 12 with the guard, 1 point in paper mode", "[regio
   const std::vector<I::Centroid> c = collinear(12);
   const std::vector<std::size_t> g(12, 3);
   I::Region_growing_statistics st;
-  const std::vector<I::Skeletal_point> kept = I::grow_regions(c, g, I::Region_growing_settings(), &st);
+  const std::vector<I::Skeletal_point> kept = I::grow_regions(c, g, density_rule(), &st);
   REQUIRE(kept.size() == 12);
   for(std::size_t i = 0; i < 12; ++i)
   {
@@ -503,7 +530,7 @@ TEST_CASE("12 points: kept as 12 with the guard, 1 point in paper mode", "[regio
   CHECK(st.stopped_by_guard == 1);
   CHECK(st.passes == 0);
 
-  I::Region_growing_settings paper;
+  I::Region_growing_settings paper = density_rule();
   paper.min_regions_per_pass = 0;
   const std::vector<I::Skeletal_point> one = I::grow_regions(c, g, paper, &st);
   REQUIRE(one.size() == 1);
@@ -519,7 +546,7 @@ TEST_CASE("groups of at most k centroids are kept as they are", "[region]")
   const std::vector<I::Centroid> c = collinear(8);
   I::Region_growing_statistics st;
   const std::vector<I::Skeletal_point> s =
-    I::grow_regions(c, std::vector<std::size_t>(8, 0), I::Region_growing_settings(), &st);
+    I::grow_regions(c, std::vector<std::size_t>(8, 0), density_rule(), &st);
   CHECK(s.size() == 8);
   for(const I::Skeletal_point& p : s) CHECK_FALSE(p.moved);
   CHECK(st.kept_small_groups == 1);
@@ -539,7 +566,7 @@ TEST_CASE("400 centroids on a segment give evenly spaced points on the segment",
     const Vec3 noise = lateral * uniform_vector(rng, Vec3(-1, -1, -1), Vec3(1, 1, 1));
     p.push_back(a + t * dir + noise);
   }
-  I::Region_growing_settings settings;
+  I::Region_growing_settings settings = density_rule();
   settings.box_volume = length * 2 * 2; // the box of a tube of radius 1 around the segment
   I::Region_growing_statistics st;
   const std::vector<I::Skeletal_point> s = I::grow_regions(centroids_at(p), std::vector<std::size_t>(400, 0), settings, &st);
@@ -565,6 +592,41 @@ TEST_CASE("400 centroids on a segment give evenly spaced points on the segment",
   }
 }
 
+TEST_CASE("the default stop rule spaces skeletal points by a fraction of the local radius", "[region]")
+{
+  // 400 centroids 0.025 apart on a line, all of local radius r: the default rule
+  // (Region_growing_stop::Spacing) stops once the points are about skeletal_point_spacing() x r
+  // apart. Radius 2: a pass of 8 (0.2 apart), then a last pass of 5 lands on 1.0. Radius 0.5:
+  // one pass of 8 (0.2 apart), since a second pass of lround(0.25 / 0.2) = 1 would not merge.
+  const PSS::Parameters defaults;
+  REQUIRE(defaults.region_growing_stop() == PSS::Region_growing_stop::Spacing);
+  for(const double r : {2.0, 0.5})
+  {
+    INFO("radius " << r);
+    std::vector<I::Centroid> c = collinear(400);
+    for(std::size_t i = 0; i < c.size(); ++i) { c[i].position *= 0.025; c[i].step = r; }
+    I::Region_growing_statistics st;
+    const std::vector<I::Skeletal_point> s =
+      I::grow_regions(c, std::vector<std::size_t>(400, 0), I::Region_growing_settings(defaults), &st);
+    CHECK(st.stopped_by_spacing == 1);
+    CHECK(s.size() == (r == 2.0 ? 10u : 50u));
+    std::vector<double> x;
+    for(const I::Skeletal_point& q : s)
+    {
+      CHECK(q.radius == r);
+      CHECK(q.position.y() == 0);
+      x.push_back(q.position.x());
+    }
+    std::sort(x.begin(), x.end());
+    const double target = defaults.skeletal_point_spacing() * r;
+    for(std::size_t i = 1; i < x.size(); ++i)
+    {
+      CHECK(x[i] - x[i - 1] >= 0.5 * target);
+      CHECK(x[i] - x[i - 1] <= 1.5 * target);
+    }
+  }
+}
+
 TEST_CASE("rotating a curved group gives the same partition with Principal_axis", "[region]")
 {
   CGAL::Random rng(12);
@@ -580,7 +642,7 @@ TEST_CASE("rotating a curved group gives the same partition with Principal_axis"
   std::vector<Vec3> q;
   for(const Vec3& x : p) q.push_back(R * x + Vec3(10, -4, 7));
 
-  I::Region_growing_settings settings;
+  I::Region_growing_settings settings = density_rule();
   settings.box_volume = 1e6; // large: the passes go on until |G| <= k
   I::Region_growing_statistics st;
   const std::vector<std::size_t> g(300, 0);
@@ -603,7 +665,7 @@ TEST_CASE("Max_z starts at the highest centroid", "[region]")
 {
   std::vector<Vec3> p;
   for(int i = 0; i < 64; ++i) p.push_back(Vec3(0, 0, i));
-  I::Region_growing_settings settings;
+  I::Region_growing_settings settings = density_rule();
   settings.seed_rule = PSS::Region_seed_rule::Max_z;
   const std::vector<I::Skeletal_point> s =
     I::grow_regions(centroids_at(p), std::vector<std::size_t>(64, 0), settings);
@@ -646,7 +708,7 @@ TEST_CASE("members cover every centroid exactly once", "[region]")
   for(std::size_t i : order) { pp.push_back(p[i]); gg.push_back(g[i]); }
   REQUIRE(std::set<std::size_t>(order.begin(), order.end()).size() == order.size());
 
-  I::Region_growing_settings settings;
+  I::Region_growing_settings settings = density_rule();
   settings.box_volume = 100 * 6 * 6;
   const std::vector<I::Skeletal_point> s = I::grow_regions(centroids_at(pp), gg, settings);
   std::vector<int> seen(pp.size(), 0);
@@ -674,7 +736,7 @@ TEST_CASE("the radius of a skeletal point is the median step of its members", "[
   std::vector<I::Centroid> c = collinear(67);
   for(std::size_t i = 0; i < c.size(); ++i) c[i].step = double((i * 37) % 67) / 10.;
   const std::vector<I::Skeletal_point> s =
-    I::grow_regions(c, std::vector<std::size_t>(67, 0), I::Region_growing_settings());
+    I::grow_regions(c, std::vector<std::size_t>(67, 0), density_rule());
   REQUIRE(s.size() == 8);
   for(const I::Skeletal_point& q : s)
   {
@@ -688,7 +750,7 @@ TEST_CASE("the radius of a skeletal point is the median step of its members", "[
   // a kept centroid keeps its own step
   const std::vector<I::Skeletal_point> kept =
     I::grow_regions(std::vector<I::Centroid>(c.begin(), c.begin() + 5), std::vector<std::size_t>(5, 0),
-                    I::Region_growing_settings());
+                    density_rule());
   for(std::size_t i = 0; i < 5; ++i) CHECK(kept[i].radius == c[i].step);
 }
 
@@ -699,7 +761,7 @@ TEST_CASE("the jump guard keeps a region from spanning a gap", "[region]")
   std::vector<Vec3> p;
   for(int i = 0; i < 20; ++i) p.push_back(Vec3(i, 0, 0));
   for(int i = 0; i < 48; ++i) p.push_back(Vec3(100 + i, 0, 0));
-  I::Region_growing_settings settings;
+  I::Region_growing_settings settings = density_rule();
   settings.box_volume = 1e-3; // the density stops after one pass
   const std::vector<I::Skeletal_point> s =
     I::grow_regions(centroids_at(p), std::vector<std::size_t>(p.size(), 0), settings);
@@ -751,7 +813,7 @@ TEST_CASE("large groups are reduced without a quadratic search", "[region]")
     const double t = 20. * double(i) / 20000.;
     p.push_back(Vec3(3 * std::cos(t), 3 * std::sin(t), t) + 0.05 * random_in_ball(rng));
   }
-  I::Region_growing_settings settings;
+  I::Region_growing_settings settings = density_rule();
   settings.box_volume = 1e9;
   I::Region_growing_statistics st;
   const std::vector<I::Skeletal_point> s = I::grow_regions(centroids_at(p), std::vector<std::size_t>(p.size(), 0), settings, &st);

@@ -47,8 +47,8 @@ struct Statistics
 
   /// \name Pairs and centroids (Section 4.3)
   /// @{
-  std::size_t pairs_on_ray = 0;          ///< relevant point found in the ray tube
-  std::size_t pairs_fallback = 0;        ///< relevant point by the paper's nearest rule (no tube point)
+  std::size_t pairs_on_ray = 0;          ///< relevant point found in the ray tube (`Relevant_point_rule::Ray_tube` only)
+  std::size_t pairs_fallback = 0;        ///< relevant point by the paper's nearest rule: every pair with `Relevant_point_rule::Paper_nearest`, the pairs without a tube point with `Ray_tube`
   std::size_t pairs_without_facet = 0;   ///< feature points whose normal gives no relevant facet
   std::size_t pairs_without_relevant_point = 0; ///< feature points with no admissible opposite point
   std::size_t pairs_rejected_long = 0;   ///< pairs longer than their neighbours' mean (toe-tip rule)

@@ -9,10 +9,10 @@
 #ifndef CGAL_POINT_SET_SKELETONIZATION_INTERNAL_REGION_GROWING_CLUSTERING_H
 #define CGAL_POINT_SET_SKELETONIZATION_INTERNAL_REGION_GROWING_CLUSTERING_H
 
-// Section 5.2: region growing inside each group reduces the centroids to skeletal points
-// (ALGORITHM.md, section 6). A pass cuts the group into floor(|G|/k) regions of k points
-// walked from a seed; passes repeat on the region centres while |G| > k and the density of
-// Eq. (4) is at least tau.
+// Section 5.2: region growing inside each group reduces the centroids to skeletal points.
+// A pass cuts the group into floor(|G|/k) regions of k points walked from a seed; passes
+// repeat on the region centres while |G| > k, until the stop rule ends them: the density of
+// Eq. (4) below tau (the paper), or points a fraction of the local radius apart (default).
 
 #include <CGAL/Point_set_skeletonization/Parameters.h>
 #include <CGAL/Point_set_skeletonization/internal/Neighbor_search.h>

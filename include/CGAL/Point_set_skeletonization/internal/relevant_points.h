@@ -42,8 +42,8 @@ namespace Point_set_skeletonization {
 namespace internal {
 
 enum class Pair_status : unsigned char {
-  On_ray,            // relevant point found in the ray tube
-  Fallback,          // no tube point: the paper's nearest admissible point
+  On_ray,            // relevant point found in the ray tube (Ray_tube rule)
+  Nearest,           // the paper's nearest admissible point (Paper_nearest, or no tube point)
   No_facet,          // no normal component beyond the dead zone
   No_relevant_point  // nothing admissible within the search limits
 };
@@ -99,8 +99,8 @@ inline bool behind_relevant_facets(const Vec3& u_candidate, const Vec3& u_featur
 // of the orthant that a leaf holds within the distance bound and says whether it is a
 // candidate, or that the scan must stop; only candidates enter the queue (on a fat part the
 // nearest admissible point lies beyond thousands of nearer orthant points with normals
-// that are not opposite enough: elephant 1M, about 1 800 per scan). `visit(index, squared
-// distance)` sees the candidates nearest first and returns true to stop the scan.
+// that are not opposite enough). `visit(index, squared distance)` sees the candidates
+// nearest first and returns true to stop the scan.
 enum class Scan_verdict { Skip, Keep, Stop };
 
 template <class Tree>
@@ -336,8 +336,7 @@ public:
     if(r == no_index) return Pair_status::No_relevant_point;
     pair.relevant = r;
     pair.length = (m_positions[r] - m_positions[f]).norm();
-    return m_settings.rule == Point_set_skeletonization::Relevant_point_rule::Ray_tube
-             ? Pair_status::Fallback : Pair_status::On_ray;
+    return Pair_status::Nearest;
   }
 
   // condition (1): another point with an oriented normal opposite enough to N'_f
@@ -372,8 +371,7 @@ public:
     const double rho = m_settings.tube_radius;
     const double ball = std::sqrt(rho * rho + 0.25 * h * h);
     // d may be a lower bound of the distance to the nearest point: the windows then clear
-    // less and still cover the tube. An exact d costs O(d / h) leaves far from the surface
-    // (elephant 1M: 54 us per ray, against 23 us with this bound).
+    // less and still cover the tube. An exact d costs O(d / h) leaves far from the surface.
     const double distance_slack = 0.25;
     // samples outside the box still see the points within `ball` of it
     const double t_max = exit_distance(uf, -m_frame.direction(nf), ball) + ball;

@@ -10,7 +10,7 @@
 #define CGAL_POINT_SET_SKELETONIZATION_INTERNAL_TENSOR_SPECTRAL_CLUSTERING_H
 
 // Section 5.1: tensor-based spectral clustering of the centroids, followed by a split of
-// every cluster into spatially connected groups (ALGORITHM.md, section 5).
+// every cluster into spatially connected groups.
 //
 // Every slice W^t is a dense m x m matrix built one at a time (8 m^2 bytes); only its top
 // eigenpairs are kept. Beyond `max_points` centroids the clustering runs on a farthest-point
