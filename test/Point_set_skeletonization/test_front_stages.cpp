@@ -17,6 +17,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <random>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -858,4 +859,127 @@ TEST_CASE("Duplicated points are merged and do not change the centroids", "[inpu
   CHECK(sk2.statistics().merged_duplicates == points.size() / 2);
   REQUIRE(sk2.number_of_centroids() == sk.number_of_centroids());
   for(std::size_t c = 0; c < sk.number_of_centroids(); ++c) CHECK(to_v(sk2.centroid(c)) == to_v(sk.centroid(c)));
+}
+
+// ------------------------------------------------------------------------------------------
+// The input stage on its own (internal/input_preparation.h)
+// ------------------------------------------------------------------------------------------
+
+namespace {
+
+// a jittered 6 x 5 x 4 lattice of unit spacing, offset far from the origin
+std::vector<K::Point_3> offset_lattice()
+{
+  CGAL::Random rng(12);
+  std::vector<K::Point_3> points;
+  for(int x = 0; x < 6; ++x)
+    for(int y = 0; y < 5; ++y)
+      for(int z = 0; z < 4; ++z)
+        points.emplace_back(1000 + x + rng.get_double(-0.1, 0.1), -500 + y + rng.get_double(-0.1, 0.1),
+                            7 + z + rng.get_double(-0.1, 0.1));
+  return points;
+}
+
+PSSI::Prepared_input prepare(const std::vector<K::Point_3>& points, std::size_t min_points = 20)
+{
+  return PSSI::prepare_input<CGAL::Sequential_tag>(points, CGAL::Identity_property_map<K::Point_3>(), K(), min_points);
+}
+
+} // namespace
+
+TEST_CASE("Input preparation merges near duplicates and keeps both numberings", "[input]")
+{
+  std::vector<K::Point_3> points = offset_lattice();
+  const std::size_t n = points.size();
+  const double diagonal = std::sqrt(5. * 5 + 4 * 4 + 3 * 3);
+  points.push_back(points[7]);                                                        // exact duplicate
+  points.push_back(points[11] + K::Vector_3(1e-12 * diagonal, 0, 0));                   // far below the grid
+  points.push_back(points[13] + K::Vector_3(1e-6 * diagonal, 0, 0));                    // a distinct point
+  const PSSI::Prepared_input p = prepare(points);
+  CHECK(p.merged_duplicates == 2);
+  REQUIRE(p.positions.size() == n + 1);
+  REQUIRE(p.input_to_internal.size() == points.size());
+  CHECK(p.input_to_internal[n] == p.input_to_internal[7]);
+  CHECK(p.input_to_internal[n + 1] == p.input_to_internal[11]);
+  CHECK(p.input_to_internal[n + 2] != p.input_to_internal[13]);
+  // the first input point stands for its duplicates, and both maps agree
+  CHECK(p.internal_to_input[p.input_to_internal[n]] == 7);
+  CHECK(p.internal_to_input[p.input_to_internal[n + 1]] == 11);
+  for(std::size_t j = 0; j < p.positions.size(); ++j) CHECK(p.input_to_internal[p.internal_to_input[j]] == j);
+  // positions relative to the lowest corner of the box, exactly p - lo
+  PSSI::Vec3 lo = PSSI::Vec3::Constant(1e300);
+  for(const PSSI::Vec3& q : p.positions) lo = lo.cwiseMin(q);
+  CHECK(lo == PSSI::Vec3::Zero());
+  for(std::size_t j = 0; j < p.positions.size(); ++j)
+  {
+    const K::Point_3& q = points[p.internal_to_input[j]];
+    CHECK(p.positions[j] == PSSI::Vec3(q.x(), q.y(), q.z()) - p.origin);
+  }
+}
+
+TEST_CASE("Input preparation: the internal order does not depend on the input order", "[input]")
+{
+  const std::vector<K::Point_3> points = offset_lattice();
+  std::vector<K::Point_3> shuffled = points;
+  std::mt19937 engine(3);
+  std::shuffle(shuffled.begin(), shuffled.end(), engine);
+  const PSSI::Prepared_input a = prepare(points), b = prepare(shuffled);
+  CHECK(a.positions == b.positions);
+  CHECK(a.origin == b.origin);
+  // the Morton order keeps neighbours close: consecutive points are near on average
+  double step = 0;
+  for(std::size_t j = 1; j < a.positions.size(); ++j) step += (a.positions[j] - a.positions[j - 1]).norm();
+  CHECK(step / double(a.positions.size() - 1) < 2.5);  // a random order averages about 3.3 on this box
+}
+
+TEST_CASE("Input preparation refuses bad input with the reason", "[input]")
+{
+  typedef PSS::Invalid_input E;
+  auto code_of = [](const std::vector<K::Point_3>& points, std::size_t min_points) {
+    try { prepare(points, min_points); }
+    catch(const E& e) { return int(e.code()); }
+    return -1;
+  };
+  std::vector<K::Point_3> points = offset_lattice();
+  CHECK(code_of(points, points.size() + 1) == E::Too_few_points);
+  std::vector<K::Point_3> doubled = points;
+  doubled.insert(doubled.end(), points.begin(), points.end());
+  CHECK(code_of(doubled, points.size() + 1) == E::Too_few_points);  // as many distinct points only
+  CHECK(code_of(doubled, points.size()) == -1);
+  std::vector<K::Point_3> non_finite = points;
+  non_finite[5] = K::Point_3(std::numeric_limits<double>::quiet_NaN(), 0, 0);
+  CHECK(code_of(non_finite, 20) == E::Non_finite_coordinate);
+  std::vector<K::Point_3> huge = points;
+  huge[0] = K::Point_3(1e200, 0, 0);
+  CHECK(code_of(huge, 20) == E::Coordinate_range);
+  std::vector<K::Point_3> flat;
+  for(const K::Point_3& q : points) flat.emplace_back(q.x(), q.y(), 3.);
+  CHECK(code_of(flat, 20) == E::Degenerate_point_set);
+}
+
+TEST_CASE("The neighbour cache holds the k nearest other points and the spacing", "[input][neighbors]")
+{
+  const PSSI::Prepared_input p = prepare(offset_lattice());
+  std::vector<K::Point_3> points;
+  for(const PSSI::Vec3& q : p.positions) points.emplace_back(q[0], q[1], q[2]);
+  const PSSI::Neighbor_search<K> search(points);
+  PSSI::Neighbor_lists neighbors;
+  std::vector<double> spacing;
+  const std::size_t k = 9;
+  PSSI::cache_neighbors<CGAL::Sequential_tag>(search, points, p.positions, k, neighbors, spacing);
+  REQUIRE(neighbors.k == k);
+  for(std::size_t i = 0; i < p.positions.size(); ++i)
+  {
+    std::vector<std::pair<double, std::size_t>> all;
+    for(std::size_t j = 0; j < p.positions.size(); ++j)
+      if(j != i) all.emplace_back((p.positions[j] - p.positions[i]).squaredNorm(), j);
+    std::sort(all.begin(), all.end());
+    double sum = 0;
+    for(std::size_t a = 0; a < k; ++a)
+    {
+      CHECK(neighbors.begin(i)[a] == all[a].second);
+      if(a < PSSI::spacing_neighbors) sum += std::sqrt(all[a].first);
+    }
+    CHECK(spacing[i] == Approx(sum / double(PSSI::spacing_neighbors)).epsilon(1e-12));
+  }
 }

@@ -15,6 +15,11 @@
 #include <CGAL/Point_set_skeletonization/internal/skeleton_graph_construction.h>
 #include <CGAL/Point_set_skeletonization/internal/skeleton_pruning.h>
 #include <CGAL/Point_set_skeletonization/internal/skeleton_smoothing.h>
+#include <CGAL/Point_set_skeletonization/internal/objects.h>
+#include <CGAL/Point_set_skeletonization/internal/inside_test.h>
+#include <CGAL/Point_set_skeletonization/internal/correspondence.h>
+
+#include <CGAL/Simple_cartesian.h>
 
 #include <catch2/catch.hpp>
 
@@ -973,4 +978,154 @@ TEST_CASE("after every stage the graph is simple and connected, and compact maps
     CHECK(old_to_new[v] == old_to_new[r]);
     CHECK(old_to_new[v] < live.size());
   }
+}
+
+// ------------------------------------------------------------------------------------------
+// Objects, inside tests and the point-to-vertex correspondence
+// ------------------------------------------------------------------------------------------
+
+namespace {
+
+typedef CGAL::Simple_cartesian<double> Search_kernel;
+
+// a Fibonacci sphere: n points of radius r about c, with their outward normals
+void sphere(const Vec3& c, double r, std::size_t n, std::vector<Vec3>& points, std::vector<Vec3>& normals)
+{
+  const double golden = pi * (3. - std::sqrt(5.));
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    const double z = 1. - 2. * (double(i) + 0.5) / double(n);
+    const double s = std::sqrt(1. - z * z);
+    const Vec3 u(s * std::cos(golden * double(i)), s * std::sin(golden * double(i)), z);
+    points.push_back(c + r * u);
+    normals.push_back(u);
+  }
+}
+
+std::vector<Search_kernel::Point_3> as_points(const std::vector<Vec3>& positions)
+{
+  std::vector<Search_kernel::Point_3> points;
+  for(const Vec3& p : positions) points.emplace_back(p[0], p[1], p[2]);
+  return points;
+}
+
+// the k-NN lists and spacings of `positions`, by brute force
+void brute_neighbors(const std::vector<Vec3>& positions, std::size_t k, psi::Neighbor_lists& lists,
+                     std::vector<double>& spacing)
+{
+  lists.k = k;
+  lists.indices.clear();
+  spacing.assign(positions.size(), 0.);
+  for(std::size_t i = 0; i < positions.size(); ++i)
+  {
+    std::vector<std::pair<double, std::size_t>> all;
+    for(std::size_t j = 0; j < positions.size(); ++j)
+      if(j != i) all.emplace_back((positions[j] - positions[i]).norm(), j);
+    std::sort(all.begin(), all.end());
+    for(std::size_t a = 0; a < k; ++a) lists.indices.push_back(all[a].second);
+    for(std::size_t a = 0; a < 6; ++a) spacing[i] += all[a].first / 6.;
+  }
+}
+
+} // namespace
+
+TEST_CASE("Objects: two spheres apart are two objects, touching ones one", "[objects]")
+{
+  for(const double gap : {3.0, 0.0})
+  {
+    INFO("gap " << gap);
+    std::vector<Vec3> points, normals;
+    sphere(Vec3(0, 0, 0), 1, 400, points, normals);
+    sphere(Vec3(2 + gap, 0, 0), 1, 400, points, normals);
+    psi::Neighbor_lists lists;
+    std::vector<double> spacing;
+    brute_neighbors(points, 8, lists, spacing);
+    const std::vector<std::size_t> object = psi::label_objects(points, lists, spacing, 3);
+    const std::set<std::size_t> labels(object.begin(), object.end());
+    CHECK(labels.size() == (gap > 0 ? 2u : 1u));
+    for(std::size_t i = 0; i < 400; ++i)
+    {
+      CHECK(object[i] == object[0]);
+      CHECK(object[400 + i] == object[400]);
+    }
+    // a skeleton point takes the object of most of its nearest input points
+    const std::vector<Search_kernel::Point_3> cloud = as_points(points);
+    const psi::Neighbor_search<Search_kernel> search(cloud);
+    CHECK(psi::object_near(search, Search_kernel(), Vec3(0.1, 0, 0), object, 8) == object[0]);
+    CHECK(psi::object_near(search, Search_kernel(), Vec3(2 + gap - 0.1, 0, 0), object, 8) == object[400]);
+  }
+}
+
+TEST_CASE("Inside tests against an oriented sphere", "[objects]")
+{
+  std::vector<Vec3> points, normals;
+  sphere(Vec3(1, 2, 3), 2, 2000, points, normals);
+  const std::vector<Search_kernel::Point_3> cloud = as_points(points);
+  const psi::Neighbor_search<Search_kernel> search(cloud);
+  const double spacing = 2 * std::sqrt(4 * pi / 2000.);
+  const psi::Inside_test<Search_kernel> test(search, points, normals, spacing, Search_kernel());
+  CHECK(test.point_is_inside(Vec3(1, 2, 3)));
+  CHECK(test.point_is_inside(Vec3(1, 2, 4.7)));
+  CHECK_FALSE(test.point_is_inside(Vec3(1, 2, 5.3)));
+  CHECK_FALSE(test.point_is_inside(Vec3(10, 2, 3)));
+  CHECK(test.segment_is_inside(Vec3(-0.5, 2, 3), Vec3(2.5, 2, 3)));
+  // both ends inside, the middle outside: a chord between two caps passes the surface
+  std::vector<Vec3> two_points, two_normals;
+  sphere(Vec3(0, 0, 0), 1, 1000, two_points, two_normals);
+  sphere(Vec3(3, 0, 0), 1, 1000, two_points, two_normals);
+  const std::vector<Search_kernel::Point_3> two_cloud = as_points(two_points);
+  const psi::Neighbor_search<Search_kernel> two_search(two_cloud);
+  const psi::Inside_test<Search_kernel> two(two_search, two_points, two_normals, 0.1, Search_kernel());
+  CHECK(two.point_is_inside(Vec3(0.5, 0, 0)));
+  CHECK(two.point_is_inside(Vec3(2.5, 0, 0)));
+  CHECK_FALSE(two.segment_is_inside(Vec3(0.5, 0, 0), Vec3(2.5, 0, 0)));
+  CHECK(two.segment_is_inside(Vec3(-0.5, 0, 0), Vec3(0.5, 0, 0)));
+}
+
+TEST_CASE("Correspondence: each point goes to the geodesically nearest source, unreached ones to the nearest vertex", "[correspondence]")
+{
+  // a path of 21 points 0..20 along x (each linked to the next two), and 3 isolated points
+  std::vector<Vec3> positions;
+  for(int i = 0; i <= 20; ++i) positions.push_back(Vec3(i, 0, 0));
+  positions.push_back(Vec3(5, 10, 0));
+  positions.push_back(Vec3(15, 10, 0));
+  positions.push_back(Vec3(30, 10, 0));
+  psi::Neighbor_lists lists;
+  lists.k = 2;
+  for(std::size_t i = 0; i < positions.size(); ++i)
+  {
+    std::size_t a = i, b = i;
+    if(i <= 20) { a = i == 0 ? 1 : i - 1; b = i == 20 ? 19 : i + 1; }
+    lists.indices.push_back(a);
+    lists.indices.push_back(b);
+  }
+  // centroid 0 of vertex 1 seeds points 2 and 4, centroid 1 of vertex 0 seeds points 16 and
+  // 18, centroid 2 belongs to no vertex
+  std::vector<psi::Centroid> centroids(3);
+  centroids[0].feature = 2; centroids[0].relevant = 4;
+  centroids[1].feature = 16; centroids[1].relevant = 18;
+  centroids[2].feature = 10; centroids[2].relevant = 10;
+  const std::vector<std::size_t> centroid_vertex{1, 0, psi::no_index};
+  const std::vector<Vec3> vertices{Vec3(17, 0, 0), Vec3(3, 0, 0)};
+  const std::vector<std::size_t> label =
+    psi::assign_points_to_vertices(positions, lists, centroids, centroid_vertex, vertices);
+  REQUIRE(label.size() == positions.size());
+  for(int i = 0; i <= 20; ++i)
+  {
+    INFO("point " << i);
+    // 4 and 16 are 12 apart: 0..9 are nearer to 4, 11..20 to 16; 10 ties and takes the smaller label
+    CHECK(label[std::size_t(i)] == (i <= 10 ? (i < 10 ? 1u : 0u) : 0u));
+  }
+  CHECK(label[21] == 1);  // nearest vertex (3, 0, 0)
+  CHECK(label[22] == 0);
+  CHECK(label[23] == 0);
+
+  // the vertices of the centroids through the skeletal points and the compaction
+  std::vector<psi::Skeletal_point> skeletal(2);
+  skeletal[0].members = {0, 2};
+  skeletal[1].members = {1};
+  const std::vector<std::size_t> graph_vertex{3, psi::no_index};
+  const std::vector<std::size_t> old_to_new{0, 0, 1, 2};
+  const std::vector<std::size_t> v = psi::vertices_of_centroids(3, skeletal, graph_vertex, old_to_new);
+  CHECK(v == std::vector<std::size_t>{2, psi::no_index, 2});
 }
