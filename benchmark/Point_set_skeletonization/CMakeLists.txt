@@ -7,3 +7,5 @@ target_compile_definitions(bench_performance PRIVATE PSS_SOURCE_DIR="${PROJECT_S
 add_executable(bench_quality bench_quality.cpp)
 target_link_libraries(bench_quality PRIVATE Point_set_skeletonization)
 target_compile_definitions(bench_quality PRIVATE PSS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# the ground-truth shapes and their measures are test code
+target_include_directories(bench_quality PRIVATE ${PROJECT_SOURCE_DIR}/test/Point_set_skeletonization/include)

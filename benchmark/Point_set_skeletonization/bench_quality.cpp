@@ -13,8 +13,10 @@
 // Mean_curvature_flow_skeletonization have declared a get() in boost::detail (Boost 1.74).
 #include <CGAL/Hybrid_feature_point_skeletonization.h>
 #include <CGAL/Point_set_skeletonization/centredness.h>
-#include <CGAL/Point_set_skeletonization/ground_truth_shapes.h>
 #include <CGAL/Point_set_skeletonization/IO/write_skeleton.h>
+#include "ground_truth_measures.h"
+#include "ground_truth_perturbations.h"
+#include "ground_truth_shapes.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -40,7 +42,6 @@
 #include <vector>
 
 namespace PSS = CGAL::Point_set_skeletonization;
-namespace Ground_truth = CGAL::Point_set_skeletonization::Ground_truth;
 namespace fs = std::filesystem;
 typedef CGAL::Epick K;
 typedef K::Point_3 Point;

@@ -7,10 +7,13 @@
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Hybrid_feature_point_skeletonization.h>
 #include <CGAL/Point_set_skeletonization/centredness.h>
-#include <CGAL/Point_set_skeletonization/ground_truth_shapes.h>
 #include <CGAL/property_map.h>
 
 #include <catch2/catch.hpp>
+
+#include "ground_truth_measures.h"
+#include "ground_truth_perturbations.h"
+#include "ground_truth_shapes.h"
 
 #include <algorithm>
 #include <array>
@@ -23,7 +26,7 @@
 #include <vector>
 
 namespace PSS = CGAL::Point_set_skeletonization;
-namespace GT_shapes = CGAL::Point_set_skeletonization::Ground_truth;
+namespace GT_shapes = Ground_truth;
 typedef CGAL::Epick K;
 typedef K::Point_3 Point;
 typedef K::Vector_3 Vector;

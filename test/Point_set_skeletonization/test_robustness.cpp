@@ -7,12 +7,14 @@
 #include <CGAL/Hybrid_feature_point_skeletonization.h>
 #include <CGAL/extract_hybrid_feature_point_skeleton.h>
 #include <CGAL/Point_set_skeletonization/IO/write_skeleton.h>
-#include <CGAL/Point_set_skeletonization/ground_truth_shapes.h>
 #include <CGAL/Random.h>
 #include <CGAL/property_map.h>
 
 #include <catch2/catch.hpp>
 
+#include "ground_truth_measures.h"
+#include "ground_truth_perturbations.h"
+#include "ground_truth_shapes.h"
 #include "test_shapes.h"
 #include "test_support.h"
 
@@ -29,7 +31,6 @@
 #include <vector>
 
 namespace PSS = CGAL::Point_set_skeletonization;
-namespace Ground_truth = CGAL::Point_set_skeletonization::Ground_truth;
 typedef CGAL::Epick K;
 typedef K::Point_3 Point;
 typedef K::Vector_3 Vector;

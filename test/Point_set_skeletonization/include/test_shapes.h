@@ -1,7 +1,12 @@
-// Synthetic shapes with known skeletons for the tests: point samples uniform by area,
-// with analytic outward normals where the test needs them.
+// Analytic surfaces sampled directly, with their outward normals, for the tests of single
+// stages: a Fibonacci sphere, open and capped cylinders, a box, an elliptic cylinder, a true
+// torus, and quick unions of capsules (each capsule gets points in proportion to its area).
+// The shapes with exact centre curves, for measuring whole skeletons, are the tube unions of
+// ground_truth_shapes.h, whose geometric helpers these samplers share.
 #ifndef PSS_TEST_SHAPES_H
 #define PSS_TEST_SHAPES_H
+
+#include "ground_truth_shapes.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Random.h>
@@ -14,15 +19,11 @@
 namespace test_shapes {
 
 typedef Eigen::Vector3d V;
-const double pi = 3.14159265358979323846;
+using Ground_truth::internal::pi;
+using Ground_truth::internal::unit_orthogonal;
+using Ground_truth::internal::distance_to_segment;
 
 struct Sample { std::vector<V> points, normals; };
-
-inline V unit_orthogonal(const V& d)
-{
-  V a = std::abs(d[0]) < 0.9 ? V(1, 0, 0) : V(0, 1, 0);
-  return d.cross(a).normalized();
-}
 
 // Fibonacci sphere of radius r about c.
 inline Sample sphere(std::size_t n, double r = 1, V c = V::Zero())
@@ -141,13 +142,6 @@ inline Sample torus(std::size_t n, double R, double r, unsigned seed = 4)
 }
 
 struct Capsule { V a, b; double r; };
-
-inline double distance_to_segment(const V& p, const V& a, const V& b)
-{
-  const V d = b - a;
-  const double t = (std::max)(0., (std::min)(1., (p - a).dot(d) / d.squaredNorm()));
-  return (p - (a + t * d)).norm();
-}
 
 // The surface of a union of capsules, uniform by area: each capsule is sampled in
 // proportion to its area and samples inside another capsule are dropped.
