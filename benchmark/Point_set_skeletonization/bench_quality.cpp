@@ -8,9 +8,6 @@
 //   data_folder   default: <source>/../shared/data
 //   output_folder default: quality_results
 
-// Our headers come first: they include boost/pending/disjoint_sets.hpp (through Kruskal), whose
-// unqualified get() calls on raw pointers stop finding boost::get once the headers of
-// Mean_curvature_flow_skeletonization have declared a get() in boost::detail (Boost 1.74).
 #include <CGAL/Hybrid_feature_point_skeletonization.h>
 #include <CGAL/Point_set_skeletonization/centredness.h>
 #include <CGAL/Point_set_skeletonization/IO/write_skeleton.h>

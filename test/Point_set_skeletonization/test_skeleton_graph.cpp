@@ -18,6 +18,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "emst_oracle.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -216,6 +218,13 @@ std::vector<Vec3> arc(const Vec3& c, double r, std::size_t n, double start, doub
 }
 
 const psi::Segment_test always_inside = [](const Vec3&, const Vec3&) { return true; };
+const auto always_bridge = [](std::size_t, std::size_t) { return true; };
+
+// the library's guarded forest with every segment inside and a single object: the plain EMST
+void connect_all(Skeleton_graph& g)
+{
+  psi::connect_skeletal_points(g, always_inside, std::vector<std::size_t>(g.vertices.size(), 0));
+}
 
 } // namespace
 
@@ -302,13 +311,15 @@ TEST_CASE("EMST from the complete graph equals brute-force Prim (s = 300)", "[co
 {
   const std::vector<Vec3> p = random_points(300, 1);
   Skeleton_graph g = make_graph(p);
-  psi::connect_skeletal_points(g);
+  connect_all(g);
   const std::set<Edge> expected = prim(p);
   const std::set<Edge> got = edge_set(g);
   CHECK(got.size() == p.size() - 1);
   CHECK(got == expected);
   CHECK(total_length(p, got) == Approx(total_length(p, expected)).epsilon(1e-12));
   check_simple_and_connected(g);
+  // the library's Kruskal accepts the same edges in the same order as Boost's
+  CHECK(psi::guarded_minimum_spanning_forest(p, always_inside, always_bridge) == emst_oracle::euclidean_minimum_spanning_tree(p));
 }
 
 TEST_CASE("EMST through the Delaunay path equals brute-force Prim (s = 3000)", "[construction]")
@@ -316,13 +327,15 @@ TEST_CASE("EMST through the Delaunay path equals brute-force Prim (s = 3000)", "
   const std::vector<Vec3> p = random_points(3000, 2);
   REQUIRE(p.size() > psi::emst_complete_graph_limit);
   Skeleton_graph g = make_graph(p);
-  psi::connect_skeletal_points(g);
+  connect_all(g);
   const std::set<Edge> expected = prim(p);
   const std::set<Edge> got = edge_set(g);
   CHECK(got.size() == p.size() - 1);
   CHECK(got == expected);
   CHECK(total_length(p, got) == Approx(total_length(p, expected)).epsilon(1e-12));
   check_simple_and_connected(g);
+  // the library's Kruskal accepts the same edges in the same order as Boost's
+  CHECK(psi::guarded_minimum_spanning_forest(p, always_inside, always_bridge) == emst_oracle::euclidean_minimum_spanning_tree(p));
 }
 
 TEST_CASE("EMST on degenerate inputs: duplicates, coplanar, collinear, fewer than 4 points", "[construction]")
@@ -358,15 +371,16 @@ TEST_CASE("EMST on degenerate inputs: duplicates, coplanar, collinear, fewer tha
   for(const std::vector<Vec3>& p : inputs)
   {
     const std::set<Edge> expected = prim(p);
-    const std::set<Edge> by_delaunay = as_set(psi::euclidean_minimum_spanning_tree(p, 0));
-    const std::set<Edge> by_complete = as_set(psi::euclidean_minimum_spanning_tree(p));
+    const std::set<Edge> by_delaunay = as_set(emst_oracle::euclidean_minimum_spanning_tree(p, 0));
+    const std::set<Edge> by_complete = as_set(emst_oracle::euclidean_minimum_spanning_tree(p));
     CHECK(by_delaunay.size() == p.size() - 1);
     CHECK(by_delaunay == expected);
     CHECK(by_complete == expected);
-    CHECK(as_set(psi::guarded_minimum_spanning_tree(p, always_inside, 0)) == expected);
+    CHECK(as_set(psi::guarded_minimum_spanning_forest(p, always_inside, always_bridge, 0)) == expected);
+    CHECK(psi::guarded_minimum_spanning_forest(p, always_inside, always_bridge) == emst_oracle::euclidean_minimum_spanning_tree(p));
   }
-  CHECK(psi::euclidean_minimum_spanning_tree(std::vector<Vec3>(1, Vec3(0, 0, 0))).empty());
-  CHECK(psi::euclidean_minimum_spanning_tree(std::vector<Vec3>()).empty());
+  CHECK(emst_oracle::euclidean_minimum_spanning_tree(std::vector<Vec3>(1, Vec3(0, 0, 0))).empty());
+  CHECK(emst_oracle::euclidean_minimum_spanning_tree(std::vector<Vec3>()).empty());
 }
 
 TEST_CASE("the guarded EMST defers edges through the air", "[construction]")
@@ -389,7 +403,7 @@ TEST_CASE("the guarded EMST defers edges through the air", "[construction]")
   };
 
   Skeleton_graph plain = make_graph(p);
-  psi::connect_skeletal_points(plain);
+  connect_all(plain);
   CHECK(crossings(plain) > 0);
 
   Skeleton_graph guarded = make_graph(p);
@@ -587,7 +601,7 @@ TEST_CASE("default pruning is exactly shortest first (against a one-at-a-time re
       for(bool needs_junction : {true, false})
       {
         Skeleton_graph g = make_graph(p);
-        psi::connect_skeletal_points(g);
+        connect_all(g);
         Skeleton_graph h = g;
         const double threshold = alpha * psi::skeleton_diameter(g);
         const std::size_t n = psi::prune_skeleton(g, alpha, Pruning_rule::Terminal_branches, needs_junction);
@@ -788,7 +802,7 @@ std::vector<Vec3> ring_with_gap(const Vec3& c, std::size_t n, double gap_in_step
 Skeleton_graph emst_graph(const std::vector<Vec3>& p)
 {
   Skeleton_graph g = make_graph(p);
-  psi::connect_skeletal_points(g);
+  connect_all(g);
   return g;
 }
 
@@ -939,7 +953,7 @@ TEST_CASE("after every stage the graph is simple and connected, and compact maps
 
   Skeleton_graph g = make_graph(p);
   for(std::size_t v = 0; v < 40; ++v) g.vertices[v].group = 1;
-  psi::connect_skeletal_points(g);
+  connect_all(g);
   check_simple_and_connected(g);
   CHECK(g.number_of_edges() == p.size() - 1);
 

@@ -24,12 +24,8 @@
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 #include <CGAL/assertions.h>
 
-#include <boost/graph/adjacency_list.hpp>
-#include <boost/graph/kruskal_min_spanning_tree.hpp>
-
 #include <algorithm>
 #include <cstddef>
-#include <iterator>
 #include <numeric>
 #include <tuple>
 #include <utility>
@@ -137,51 +133,13 @@ inline void emst_candidate_edges(const std::vector<Vec3>& points, std::size_t co
   else emst_delaunay_edges(points, edges);
 }
 
-/// Kruskal on sorted candidate edges. The weight given to Boost is the rank in the sorted
-/// list, so that ties are broken by the index pair and not by the heap.
-inline std::vector<std::pair<std::size_t, std::size_t> >
-kruskal_on_sorted_edges(std::size_t n, const std::vector<Emst_edge>& sorted_edges)
-{
-  typedef boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, boost::no_property,
-                                boost::property<boost::edge_weight_t, std::size_t>,
-                                boost::no_property, boost::vecS> Graph;
-  std::vector<std::pair<std::size_t, std::size_t> > tree;
-  if(n < 2) return tree;
-  Graph bg(n);
-  for(std::size_t r = 0; r < sorted_edges.size(); ++r)
-    boost::add_edge(sorted_edges[r].a, sorted_edges[r].b, r, bg);
-  std::vector<boost::graph_traits<Graph>::edge_descriptor> out;
-  out.reserve(n - 1);
-  boost::kruskal_minimum_spanning_tree(bg, std::back_inserter(out));
-  tree.reserve(out.size());
-  for(const auto& e : out)
-  {
-    std::size_t a = boost::source(e, bg), b = boost::target(e, bg);
-    if(b < a) std::swap(a, b);
-    tree.emplace_back(a, b);
-  }
-  return tree;
-}
-
-/// the Euclidean minimum spanning tree of `points`, as index pairs `(a < b)` in the order
-/// Kruskal accepts them.
-inline std::vector<std::pair<std::size_t, std::size_t> >
-euclidean_minimum_spanning_tree(const std::vector<Vec3>& points,
-                                std::size_t complete_graph_limit = emst_complete_graph_limit)
-{
-  std::vector<Emst_edge> edges;
-  emst_candidate_edges(points, complete_graph_limit, edges);
-  std::vector<std::pair<std::size_t, std::size_t> > tree = kruskal_on_sorted_edges(points.size(), edges);
-  CGAL_postcondition(points.empty() || tree.size() == points.size() - 1);
-  return tree;
-}
-
-/// the same tree, except that edges whose segment fails `segment_inside` are only used
-/// after all the others (deferred to the end of Kruskal), and then only between points for
-/// which `may_bridge(a, b)` holds (points of one object): the result is a forest with one
-/// tree per object when objects are apart. The segment test is evaluated only for edges
-/// that would join two components at their turn, which gives the same tree as testing
-/// every edge first.
+/// Kruskal on the sorted candidate edges, except that edges whose segment fails
+/// `segment_inside` are only used after all the others (deferred to the end of Kruskal), and
+/// then only between points for which `may_bridge(a, b)` holds (points of one object): the
+/// result is a forest with one tree per object when objects are apart. With a segment test and
+/// a bridge test that always hold, it is the Euclidean minimum spanning tree. The segment test
+/// is evaluated only for edges that would join two components at their turn, which gives the
+/// same tree as testing every edge first.
 template <class Bridge_test>
 std::vector<std::pair<std::size_t, std::size_t> >
 guarded_minimum_spanning_forest(const std::vector<Vec3>& points, const Segment_test& segment_inside,
@@ -215,17 +173,6 @@ guarded_minimum_spanning_forest(const std::vector<Vec3>& points, const Segment_t
   return tree;
 }
 
-/// the guarded tree when everything may be bridged: one tree.
-inline std::vector<std::pair<std::size_t, std::size_t> >
-guarded_minimum_spanning_tree(const std::vector<Vec3>& points, const Segment_test& segment_inside,
-                              std::size_t complete_graph_limit = emst_complete_graph_limit)
-{
-  std::vector<std::pair<std::size_t, std::size_t> > tree = guarded_minimum_spanning_forest(
-    points, segment_inside, [](std::size_t, std::size_t) { return true; }, complete_graph_limit);
-  CGAL_postcondition(tree.size() + 1 == points.size() || points.size() < 2);
-  return tree;
-}
-
 namespace skeleton_graph_construction_impl {
 
 inline void add_tree(Skeleton_graph& g, const std::vector<std::size_t>& live,
@@ -243,15 +190,6 @@ inline std::vector<Vec3> live_positions(const Skeleton_graph& g, const std::vect
 }
 
 } // namespace skeleton_graph_construction_impl
-
-/// adds the Euclidean minimum spanning tree of the live vertices of `g` (Section 6,
-/// primary skeletal graph).
-inline void connect_skeletal_points(Skeleton_graph& g)
-{
-  const std::vector<std::size_t> live = g.live_vertices();
-  const std::vector<Vec3> positions = skeleton_graph_construction_impl::live_positions(g, live);
-  skeleton_graph_construction_impl::add_tree(g, live, euclidean_minimum_spanning_tree(positions));
-}
 
 /// adds the spanning forest of the live vertices in which edges failing
 /// `segment_inside(a, b)` come after all others, so that touching limbs are not linked
