@@ -56,6 +56,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "mesh_sampling.h"
+
 #ifndef PSS_SOURCE_DIR
 #define PSS_SOURCE_DIR "."
 #endif
@@ -237,42 +239,11 @@ std::string now_string()
 }
 
 // ---------------------------------------------------------------------------------------------
-// input: a closed triangle mesh, sampled uniformly by area (same idea as the tests' helper)
+// input: a closed triangle mesh, sampled uniformly by area (test_support::sample_mesh)
 
 bool read_mesh(const std::string& path, Mesh& mesh)
 {
   return CGAL::IO::read_polygon_mesh(path, mesh) && !mesh.is_empty();
-}
-
-std::vector<Point_3> sample_mesh(const Mesh& mesh, std::size_t n, unsigned seed)
-{
-  std::vector<std::array<Point_3, 3> > triangles;
-  std::vector<double> cumulative;
-  double total = 0;
-  for(auto f : faces(mesh))
-  {
-    std::vector<Point_3> v;
-    for(auto h : CGAL::halfedges_around_face(halfedge(f, mesh), mesh)) v.push_back(mesh.point(target(h, mesh)));
-    for(std::size_t i = 1; i + 1 < v.size(); ++i)
-    {
-      triangles.push_back({{v[0], v[i], v[i + 1]}});
-      total += std::sqrt(CGAL::squared_area(v[0], v[i], v[i + 1]));
-      cumulative.push_back(total);
-    }
-  }
-  CGAL::Random rng(seed);
-  std::vector<Point_3> points;
-  points.reserve(n);
-  for(std::size_t i = 0; i < n; ++i)
-  {
-    const double u = rng.get_double(0, total);
-    const std::size_t t = std::size_t(std::lower_bound(cumulative.begin(), cumulative.end(), u) - cumulative.begin());
-    double a = rng.get_double(0, 1), b = rng.get_double(0, 1);
-    if(a + b > 1) { a = 1 - a; b = 1 - b; }
-    const auto& tr = triangles[(std::min)(t, triangles.size() - 1)];
-    points.push_back(tr[0] + a * (tr[1] - tr[0]) + b * (tr[2] - tr[0]));
-  }
-  return points;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -376,7 +347,7 @@ int child_main(int argc, char** argv)
   if(!read_mesh(path, mesh)) { std::cout << "error cannot read " << path << "\n"; return EXIT_FAILURE; }
   if(method == "mcf") return run_mcf(mesh);
 
-  const std::vector<Point_3> points = sample_mesh(mesh, n, seed);
+  const std::vector<Point_3> points = test_support::sample_mesh(mesh, n, seed);
   mesh.clear();
   if(method == "seq") return run_ours<CGAL::Sequential_tag>(points, orientation_step);
 #ifdef CGAL_LINKED_WITH_TBB

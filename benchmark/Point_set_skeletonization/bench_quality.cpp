@@ -14,6 +14,7 @@
 #include "ground_truth_measures.h"
 #include "ground_truth_perturbations.h"
 #include "ground_truth_shapes.h"
+#include "mesh_sampling.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -144,38 +145,6 @@ Our_run run_ours(const Points& points)
   return run;
 }
 
-// n points uniform by area on the faces (fan-triangulated), fixed seed
-Points sample_mesh(const Mesh& mesh, std::size_t n, unsigned int seed = 7)
-{
-  std::vector<std::array<Point, 3> > triangles;
-  std::vector<double> cumulative;
-  double total = 0;
-  for(auto f : faces(mesh))
-  {
-    std::vector<Point> v;
-    for(auto h : CGAL::halfedges_around_face(halfedge(f, mesh), mesh)) v.push_back(mesh.point(target(h, mesh)));
-    for(std::size_t i = 1; i + 1 < v.size(); ++i)
-    {
-      triangles.push_back({{v[0], v[i], v[i + 1]}});
-      total += std::sqrt(CGAL::squared_area(v[0], v[i], v[i + 1]));
-      cumulative.push_back(total);
-    }
-  }
-  CGAL::Random rng(seed);
-  Points points;
-  for(std::size_t i = 0; i < n; ++i)
-  {
-    const double u = rng.get_double(0, total);
-    const std::size_t t = std::min(triangles.size() - 1,
-      std::size_t(std::lower_bound(cumulative.begin(), cumulative.end(), u) - cumulative.begin()));
-    double a = rng.get_double(0, 1), b = rng.get_double(0, 1);
-    if(a + b > 1) { a = 1 - a; b = 1 - b; }
-    const auto& tr = triangles[t];
-    points.push_back(tr[0] + a * (tr[1] - tr[0]) + b * (tr[2] - tr[0]));
-  }
-  return points;
-}
-
 void print_row(std::ostream& os, const std::vector<std::string>& cells)
 {
   os << "|";
@@ -300,7 +269,7 @@ int main(int argc, char** argv)
       long genus = -1;
       if(is_mesh)
       {
-        points = sample_mesh(mesh, number_of_points);
+        points = test_support::sample_mesh(mesh, number_of_points);
         const long chi = long(num_vertices(mesh)) - long(num_edges(mesh)) + long(num_faces(mesh));
         std::vector<std::size_t> component(num_faces(mesh));
         const std::size_t components = CGAL::Polygon_mesh_processing::connected_components(

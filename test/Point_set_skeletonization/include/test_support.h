@@ -2,9 +2,8 @@
 #ifndef PSS_TEST_SUPPORT_H
 #define PSS_TEST_SUPPORT_H
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Surface_mesh.h>
-#include <CGAL/Random.h>
+#include "mesh_sampling.h"
+
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include <Eigen/Dense>
@@ -21,9 +20,6 @@
 
 namespace test_support {
 
-typedef CGAL::Epick K;
-typedef CGAL::Surface_mesh<K::Point_3> Mesh;
-
 #ifndef PSS_TEST_DATA_DIR
 #define PSS_TEST_DATA_DIR "data"
 #endif
@@ -36,38 +32,6 @@ inline Mesh read_mesh(const std::string& name)
   if(!CGAL::IO::read_polygon_mesh(data_file(name), mesh) || mesh.is_empty())
     throw std::runtime_error("cannot read " + data_file(name));
   return mesh;
-}
-
-// n points uniform by area on a triangle mesh (fixed seed).
-inline std::vector<K::Point_3> sample_mesh(const Mesh& mesh, std::size_t n, unsigned seed = 7)
-{
-  std::vector<std::array<K::Point_3, 3> > triangles;
-  std::vector<double> cumulative;
-  double total = 0;
-  for(auto f : faces(mesh))
-  {
-    std::vector<K::Point_3> v;
-    for(auto h : CGAL::halfedges_around_face(halfedge(f, mesh), mesh)) v.push_back(mesh.point(target(h, mesh)));
-    for(std::size_t i = 1; i + 1 < v.size(); ++i)
-    {
-      triangles.push_back({v[0], v[i], v[i + 1]});
-      total += std::sqrt(CGAL::to_double(CGAL::squared_area(v[0], v[i], v[i + 1])));
-      cumulative.push_back(total);
-    }
-  }
-  CGAL::Random rng(seed);
-  std::vector<K::Point_3> points;
-  points.reserve(n);
-  for(std::size_t i = 0; i < n; ++i)
-  {
-    const double u = rng.get_double(0, total);
-    const std::size_t t = std::size_t(std::lower_bound(cumulative.begin(), cumulative.end(), u) - cumulative.begin());
-    double a = rng.get_double(0, 1), b = rng.get_double(0, 1);
-    if(a + b > 1) { a = 1 - a; b = 1 - b; }
-    const auto& tr = triangles[(std::min)(t, triangles.size() - 1)];
-    points.push_back(tr[0] + a * (tr[1] - tr[0]) + b * (tr[2] - tr[0]));
-  }
-  return points;
 }
 
 inline double bbox_diagonal(const std::vector<K::Point_3>& points)
