@@ -152,9 +152,7 @@ void print_row(std::ostream& os, const std::vector<std::string>& cells)
   os << '\n';
 }
 
-} // namespace
-
-int main(int argc, char** argv)
+struct Options
 {
 #ifdef PSS_SOURCE_DIR
   std::string data_folder = std::string(PSS_SOURCE_DIR) + "/../shared/data";
@@ -164,18 +162,249 @@ int main(int argc, char** argv)
   std::string output_folder = "quality_results";
   bool shapes = true, models = true;
   std::size_t number_of_points = 20000;
+};
+
+Options parse_options(int argc, char** argv)
+{
+  Options options;
   std::vector<std::string> positional;
   for(int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
-    if(a == "--no-shapes") shapes = false;
-    else if(a == "--no-models") models = false;
-    else if(a == "--points" && i + 1 < argc) number_of_points = std::size_t(std::atol(argv[++i]));
+    if(a == "--no-shapes") options.shapes = false;
+    else if(a == "--no-models") options.models = false;
+    else if(a == "--points" && i + 1 < argc) options.number_of_points = std::size_t(std::atol(argv[++i]));
     else positional.push_back(a);
   }
-  if(positional.size() > 0) data_folder = positional[0];
-  if(positional.size() > 1) output_folder = positional[1];
-  fs::create_directories(output_folder);
+  if(positional.size() > 0) options.data_folder = positional[0];
+  if(positional.size() > 1) options.output_folder = positional[1];
+  return options;
+}
+
+// the columns V/E, topology and centredness of a skeleton, or of the error that stopped its run
+void push_skeleton_columns(std::vector<std::string>& row, bool ok, const std::string& error, const Skeleton& skeleton,
+                           long genus, double centredness)
+{
+  if(!ok)
+  {
+    row.push_back("-");
+    row.push_back("error: " + error);
+    row.push_back("-");
+    return;
+  }
+  row.push_back(std::to_string(boost::num_vertices(skeleton)) + "/" + std::to_string(boost::num_edges(skeleton)));
+  row.push_back(topology_against_genus(skeleton, genus));
+  row.push_back(fixed(centredness, 3));
+}
+
+// one shape under one perturbation: a row of the table, an SVG and a line on std::cerr
+bool run_shape_case(std::ostream& md, const Options& options, const Ground_truth::Shape<K>& shape,
+                    const Ground_truth::Sample<K>& clean, const Ground_truth::Perturbation& perturbation)
+{
+  const Ground_truth::Sample<K> input = Ground_truth::perturb(shape, clean, perturbation);
+  const Our_run run = run_ours(input.points);
+  const std::string name = shape.name() + ", " + perturbation.name();
+  const std::string expected = Ground_truth::to_string(shape.expected_topology());
+  if(!run.ok)
+  {
+    print_row(md, {shape.name(), perturbation.name(), std::to_string(input.points.size()), fixed(run.seconds, 2),
+                   "-", "error: " + run.error + " (" + expected + ")", "no", "-", "-", "-"});
+    std::cerr << name << ": " << run.error << "; " << describe(run.statistics) << std::endl;
+    return false;
+  }
+  const Ground_truth::Skeleton_errors errors = Ground_truth::compare_to_ground_truth(shape, run.skeleton);
+  const double c = PSS::centredness(clean.points, CGAL::Identity_property_map<Point>(), run.skeleton);
+  std::string topology = Ground_truth::to_string(errors.topology) + " (" + expected + ")";
+  if(errors.junction_vertices != errors.topology.junctions)
+    topology += ", " + std::to_string(errors.junction_vertices) + " junction vertices";
+  print_row(md, {shape.name(), perturbation.name(), std::to_string(input.points.size()), fixed(run.seconds, 2),
+                 std::to_string(boost::num_vertices(run.skeleton)) + "/" + std::to_string(boost::num_edges(run.skeleton)),
+                 topology, errors.topology_matches ? "yes" : "**no**", fixed(c, 3),
+                 fixed(errors.mean_skeleton_to_curves, 3) + " / " + fixed(errors.max_skeleton_to_curves, 2),
+                 fixed(errors.mean_curves_to_skeleton, 3) + " / " + fixed(errors.max_curves_to_skeleton, 2)});
+  write_svg(fs::path(options.output_folder) / (file_stem(name) + ".svg"), input.points, run.skeleton,
+            name + ": " + Ground_truth::to_string(errors.topology) + ", centredness " + fixed(c, 3));
+  std::cerr << name << ": " << fixed(run.seconds, 2) << " s, " << Ground_truth::to_string(errors.topology)
+            << " (" << expected << "), centredness " << fixed(c, 3) << "; " << describe(run.statistics) << std::endl;
+  return errors.topology_matches;
+}
+
+void run_shape_suite(std::ostream& md, const Options& options)
+{
+  md << "## Ground-truth suite (" << options.number_of_points << " points before perturbation)\n\n";
+  md << "Topology is C/E/J/L = components / endpoints / junctions / independent cycles; junctions joined by a branch "
+        "shorter than twice the local radius count as one (`Ground_truth::skeleton_topology`). "
+        "Distances are relative to the local tube radius r. Centredness (Section 7.2 of the paper, "
+        "`PSS::centredness` with default options) is measured against the clean sample.\n\n";
+  print_row(md, {"shape", "perturbation", "points", "time (s)", "V/E", "topology (expected)", "ok", "centredness",
+                 "skel→curve mean/max (r)", "curve→skel mean/max (r)"});
+  print_row(md, {"---", "---", "---:", "---:", "---:", "---", "---", "---:", "---:", "---:"});
+  std::size_t matches = 0, total = 0;
+  for(const Ground_truth::Shape<K>& shape : Ground_truth::all_shapes<K>())
+  {
+    const Ground_truth::Sample<K> clean = Ground_truth::sample_surface(shape, options.number_of_points, 1);
+    for(const Ground_truth::Perturbation& perturbation : Ground_truth::all_perturbations())
+    {
+      ++total;
+      matches += run_shape_case(md, options, shape, clean, perturbation);
+    }
+  }
+  md << "\nTopology right in " << matches << " of " << total << " cases.\n\n";
+}
+
+// A model of the data folder: a mesh (sampled, with its genus when closed) or a point set.
+struct Model
+{
+  Mesh mesh;
+  bool is_mesh = false;
+  Points points;
+  std::string kind;
+  long genus = -1;  // unknown
+};
+
+bool read_model(const fs::path& file, std::size_t number_of_points, Model& model)
+{
+  const std::string ext = file.extension().string();
+  if(ext == ".off" || ext == ".obj" || ext == ".ply" || ext == ".stl")
+    model.is_mesh = CGAL::IO::read_polygon_mesh(file.string(), model.mesh, CGAL::parameters::verbose(false)) &&
+                    num_faces(model.mesh) > 0;
+  if(model.is_mesh)
+  {
+    const Mesh& mesh = model.mesh;
+    model.points = test_support::sample_mesh(mesh, number_of_points);
+    const long chi = long(num_vertices(mesh)) - long(num_edges(mesh)) + long(num_faces(mesh));
+    std::vector<std::size_t> component(num_faces(mesh));
+    const std::size_t components = CGAL::Polygon_mesh_processing::connected_components(
+      mesh, CGAL::make_property_map(component));
+    if(CGAL::is_closed(mesh))
+    {
+      model.genus = (2 * long(components) - chi) / 2;
+      model.kind = "mesh (genus " + std::to_string(model.genus) + ")";
+    }
+    else
+      model.kind = "mesh (open)";
+    return true;
+  }
+  CGAL::Point_set_3<Point> point_set;
+  if(!CGAL::IO::read_point_set(file.string(), point_set) || point_set.empty())
+  {
+    std::cerr << "cannot read " << file << std::endl;
+    return false;
+  }
+  for(auto i : point_set) model.points.push_back(point_set.point(i));
+  model.kind = "point set";
+  return true;
+}
+
+// CGAL's Mean_curvature_flow_skeletonization of a mesh, as a Skeleton
+struct Mcf_run
+{
+  Skeleton skeleton;
+  double seconds = 0;
+  std::string error;
+};
+
+Mcf_run run_mcf(const Mesh& mesh)
+{
+  Mcf_run run;
+  Mesh triangles = mesh;
+  CGAL::Polygon_mesh_processing::triangulate_faces(triangles);
+  CGAL::Real_timer timer;
+  timer.start();
+  try
+  {
+    Mcf mcf(triangles);
+    Mcf::Skeleton raw;
+    mcf(raw);
+    for(auto v : CGAL::make_range(boost::vertices(raw)))
+    {
+      const auto w = boost::add_vertex(run.skeleton);
+      run.skeleton[w].point = raw[v].point;
+    }
+    for(auto e : CGAL::make_range(boost::edges(raw)))
+      boost::add_edge(boost::source(e, raw), boost::target(e, raw), run.skeleton);
+  }
+  catch(const std::exception& e)
+  {
+    run.error = e.what();
+  }
+  timer.stop();
+  run.seconds = timer.time();
+  return run;
+}
+
+// one model: a row of the table, the SVGs and a line on std::cerr
+void run_model(std::ostream& md, const Options& options, const fs::path& file)
+{
+  const std::string name = file.filename().string();
+  Model model;
+  if(!read_model(file, options.number_of_points, model)) return;
+  const Points& points = model.points;
+
+  const Our_run ours = run_ours(points);
+  std::vector<std::string> row = {name, model.kind, std::to_string(points.size()), fixed(ours.seconds, 2)};
+  double our_centredness = -1;
+  if(ours.ok)
+  {
+    our_centredness = PSS::centredness(points, CGAL::Identity_property_map<Point>(), ours.skeleton);
+    write_svg(fs::path(options.output_folder) / (file_stem(name) + "_ours.svg"), points, ours.skeleton,
+              name + " (ours): " + raw_topology(ours.skeleton) + ", centredness " + fixed(our_centredness, 3));
+  }
+  push_skeleton_columns(row, ours.ok, ours.error, ours.skeleton, model.genus, our_centredness);
+
+  if(model.is_mesh)
+  {
+    const Mcf_run mcf = run_mcf(model.mesh);
+    row.push_back(fixed(mcf.seconds, 2));
+    double c = -1;
+    if(mcf.error.empty())
+    {
+      c = PSS::centredness(points, CGAL::Identity_property_map<Point>(), mcf.skeleton);
+      write_svg(fs::path(options.output_folder) / (file_stem(name) + "_mcf.svg"), points, mcf.skeleton,
+                name + " (MCF): " + raw_topology(mcf.skeleton) + ", centredness " + fixed(c, 3));
+    }
+    push_skeleton_columns(row, mcf.error.empty(), mcf.error, mcf.skeleton, model.genus, c);
+  }
+  else
+    for(int k = 0; k < 4; ++k) row.push_back("-");
+  print_row(md, row);
+  std::cerr << name << ": " << (ours.ok ? raw_topology(ours.skeleton) : ours.error) << "; " << describe(ours.statistics) << std::endl;
+}
+
+void run_models(std::ostream& md, const Options& options)
+{
+  std::vector<fs::path> files;
+  if(fs::is_directory(options.data_folder))
+    for(const auto& entry : fs::directory_iterator(options.data_folder))
+      if(entry.is_regular_file()) files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+
+  md << "## Models of `" << options.data_folder << "`\n\n";
+  md << "Meshes are sampled uniformly by area at " << options.number_of_points << " points (fixed seed); point sets are used as they are. "
+        "On meshes, CGAL's `Mean_curvature_flow_skeletonization` (default settings, on the triangulated mesh) runs on the "
+        "same model, and both skeletons' centredness is measured on the same sampled points. Topology is the raw "
+        "C/E/J/L of the graph (every vertex of degree ≥ 3 is a junction); genus is that of the closed mesh "
+        "(V − E + F), \"open\" for meshes with a boundary; \"L ≠ genus\" marks a skeleton whose independent cycles differ from it "
+        "(`elephant.off` has three tiny handles that the visible shape does not show). Our columns are the same in every "
+        "run; MCF's V/E, topology and centredness vary from run to run (214 to 248 vertices on knot.off over five runs of the same build), "
+        "so compare them loosely.\n\n";
+  print_row(md, {"model", "kind (genus)", "points", "ours: time (s)", "V/E", "C/E/J/L", "centredness",
+                 "MCF: time (s)", "V/E", "C/E/J/L", "centredness"});
+  print_row(md, {"---", "---", "---:", "---:", "---:", "---", "---:", "---:", "---:", "---", "---:"});
+  for(const fs::path& file : files)
+  {
+    const std::string ext = file.extension().string();
+    if(ext != ".off" && ext != ".obj" && ext != ".ply" && ext != ".xyz" && ext != ".pwn" && ext != ".stl") continue;
+    run_model(md, options, file);
+  }
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  const Options options = parse_options(argc, argv);
+  fs::create_directories(options.output_folder);
 
   std::ostringstream md;
   md << "# Quality results\n\n";
@@ -185,186 +414,11 @@ int main(int argc, char** argv)
   md << "Default `Parameters`, `Parallel_if_available_tag`; times are wall-clock seconds of the whole run "
         "(input checks to correspondence) on a shared 2-core machine, so they are indicative only. "
         "SVGs of every case are written to the output folder.\n\n";
-
-  if(shapes)
-  {
-    md << "## Ground-truth suite (" << number_of_points << " points before perturbation)\n\n";
-    md << "Topology is C/E/J/L = components / endpoints / junctions / independent cycles; junctions joined by a branch "
-          "shorter than twice the local radius count as one (`Ground_truth::skeleton_topology`). "
-          "Distances are relative to the local tube radius r. Centredness (Section 7.2 of the paper, "
-          "`PSS::centredness` with default options) is measured against the clean sample.\n\n";
-    print_row(md, {"shape", "perturbation", "points", "time (s)", "V/E", "topology (expected)", "ok", "centredness",
-                   "skel→curve mean/max (r)", "curve→skel mean/max (r)"});
-    print_row(md, {"---", "---", "---:", "---:", "---:", "---", "---", "---:", "---:", "---:"});
-    std::size_t matches = 0, total = 0;
-    for(const Ground_truth::Shape<K>& shape : Ground_truth::all_shapes<K>())
-    {
-      const Ground_truth::Sample<K> clean = Ground_truth::sample_surface(shape, number_of_points, 1);
-      for(const Ground_truth::Perturbation& perturbation : Ground_truth::all_perturbations())
-      {
-        const Ground_truth::Sample<K> input = Ground_truth::perturb(shape, clean, perturbation);
-        const Our_run run = run_ours(input.points);
-        const std::string name = shape.name() + ", " + perturbation.name();
-        ++total;
-        if(!run.ok)
-        {
-          print_row(md, {shape.name(), perturbation.name(), std::to_string(input.points.size()), fixed(run.seconds, 2),
-                         "-", "error: " + run.error + " (" + Ground_truth::to_string(shape.expected_topology()) + ")",
-                         "no", "-", "-", "-"});
-          std::cerr << name << ": " << run.error << "; " << describe(run.statistics) << std::endl;
-          continue;
-        }
-        const Ground_truth::Skeleton_errors errors = Ground_truth::compare_to_ground_truth(shape, run.skeleton);
-        const double c = PSS::centredness(clean.points, CGAL::Identity_property_map<Point>(), run.skeleton);
-        matches += errors.topology_matches;
-        std::string topology = Ground_truth::to_string(errors.topology) + " (" + Ground_truth::to_string(shape.expected_topology()) + ")";
-        if(errors.junction_vertices != errors.topology.junctions)
-          topology += ", " + std::to_string(errors.junction_vertices) + " junction vertices";
-        print_row(md, {shape.name(), perturbation.name(), std::to_string(input.points.size()), fixed(run.seconds, 2),
-                       std::to_string(boost::num_vertices(run.skeleton)) + "/" + std::to_string(boost::num_edges(run.skeleton)),
-                       topology, errors.topology_matches ? "yes" : "**no**", fixed(c, 3),
-                       fixed(errors.mean_skeleton_to_curves, 3) + " / " + fixed(errors.max_skeleton_to_curves, 2),
-                       fixed(errors.mean_curves_to_skeleton, 3) + " / " + fixed(errors.max_curves_to_skeleton, 2)});
-        write_svg(fs::path(output_folder) / (file_stem(name) + ".svg"), input.points, run.skeleton,
-                  name + ": " + Ground_truth::to_string(errors.topology) + ", centredness " + fixed(c, 3));
-        std::cerr << name << ": " << fixed(run.seconds, 2) << " s, " << Ground_truth::to_string(errors.topology)
-                  << " (" << Ground_truth::to_string(shape.expected_topology()) << "), centredness " << fixed(c, 3)
-                  << "; " << describe(run.statistics) << std::endl;
-      }
-    }
-    md << "\nTopology right in " << matches << " of " << total << " cases.\n\n";
-  }
-
-  if(models)
-  {
-    std::vector<fs::path> files;
-    if(fs::is_directory(data_folder))
-      for(const auto& entry : fs::directory_iterator(data_folder))
-        if(entry.is_regular_file()) files.push_back(entry.path());
-    std::sort(files.begin(), files.end());
-
-    md << "## Models of `" << data_folder << "`\n\n";
-    md << "Meshes are sampled uniformly by area at " << number_of_points << " points (fixed seed); point sets are used as they are. "
-          "On meshes, CGAL's `Mean_curvature_flow_skeletonization` (default settings, on the triangulated mesh) runs on the "
-          "same model, and both skeletons' centredness is measured on the same sampled points. Topology is the raw "
-          "C/E/J/L of the graph (every vertex of degree ≥ 3 is a junction); genus is that of the closed mesh "
-          "(V − E + F), \"open\" for meshes with a boundary; \"L ≠ genus\" marks a skeleton whose independent cycles differ from it "
-          "(`elephant.off` has three tiny handles that the visible shape does not show). Our columns are the same in every "
-          "run; MCF's V/E, topology and centredness vary from run to run (214 to 248 vertices on knot.off over five runs of the same build), "
-          "so compare them loosely.\n\n";
-    print_row(md, {"model", "kind (genus)", "points", "ours: time (s)", "V/E", "C/E/J/L", "centredness",
-                   "MCF: time (s)", "V/E", "C/E/J/L", "centredness"});
-    print_row(md, {"---", "---", "---:", "---:", "---:", "---", "---:", "---:", "---:", "---", "---:"});
-    for(const fs::path& file : files)
-    {
-      const std::string ext = file.extension().string();
-      const std::string model = file.filename().string();
-      if(ext != ".off" && ext != ".obj" && ext != ".ply" && ext != ".xyz" && ext != ".pwn" && ext != ".stl") continue;
-      Mesh mesh;
-      bool is_mesh = false;
-      if(ext == ".off" || ext == ".obj" || ext == ".ply" || ext == ".stl")
-        is_mesh = CGAL::IO::read_polygon_mesh(file.string(), mesh, CGAL::parameters::verbose(false)) && num_faces(mesh) > 0;
-      Points points;
-      std::string kind;
-      long genus = -1;
-      if(is_mesh)
-      {
-        points = test_support::sample_mesh(mesh, number_of_points);
-        const long chi = long(num_vertices(mesh)) - long(num_edges(mesh)) + long(num_faces(mesh));
-        std::vector<std::size_t> component(num_faces(mesh));
-        const std::size_t components = CGAL::Polygon_mesh_processing::connected_components(
-          mesh, CGAL::make_property_map(component));
-        if(CGAL::is_closed(mesh))
-        {
-          genus = (2 * long(components) - chi) / 2;
-          kind = "mesh (genus " + std::to_string(genus) + ")";
-        }
-        else
-          kind = "mesh (open)";
-      }
-      else
-      {
-        CGAL::Point_set_3<Point> point_set;
-        if(!CGAL::IO::read_point_set(file.string(), point_set) || point_set.empty())
-        {
-          std::cerr << "cannot read " << file << std::endl;
-          continue;
-        }
-        for(auto i : point_set) points.push_back(point_set.point(i));
-        kind = "point set";
-      }
-
-      const Our_run ours = run_ours(points);
-      std::vector<std::string> row = {model, kind, std::to_string(points.size()), fixed(ours.seconds, 2)};
-      double our_centredness = -1;
-      if(ours.ok)
-      {
-        our_centredness = PSS::centredness(points, CGAL::Identity_property_map<Point>(), ours.skeleton);
-        row.push_back(std::to_string(boost::num_vertices(ours.skeleton)) + "/" + std::to_string(boost::num_edges(ours.skeleton)));
-        row.push_back(topology_against_genus(ours.skeleton, genus));
-        row.push_back(fixed(our_centredness, 3));
-        write_svg(fs::path(output_folder) / (file_stem(model) + "_ours.svg"), points, ours.skeleton,
-                  model + " (ours): " + raw_topology(ours.skeleton) + ", centredness " + fixed(our_centredness, 3));
-      }
-      else
-      {
-        row.push_back("-");
-        row.push_back("error: " + ours.error);
-        row.push_back("-");
-      }
-
-      if(is_mesh)
-      {
-        Mesh triangles = mesh;
-        CGAL::Polygon_mesh_processing::triangulate_faces(triangles);
-        Skeleton mcf_skeleton;
-        CGAL::Real_timer timer;
-        std::string mcf_error;
-        timer.start();
-        try
-        {
-          Mcf mcf(triangles);
-          Mcf::Skeleton raw;
-          mcf(raw);
-          for(auto v : CGAL::make_range(boost::vertices(raw)))
-          {
-            const auto w = boost::add_vertex(mcf_skeleton);
-            mcf_skeleton[w].point = raw[v].point;
-          }
-          for(auto e : CGAL::make_range(boost::edges(raw)))
-            boost::add_edge(boost::source(e, raw), boost::target(e, raw), mcf_skeleton);
-        }
-        catch(const std::exception& e)
-        {
-          mcf_error = e.what();
-        }
-        timer.stop();
-        row.push_back(fixed(timer.time(), 2));
-        if(mcf_error.empty())
-        {
-          const double c = PSS::centredness(points, CGAL::Identity_property_map<Point>(), mcf_skeleton);
-          row.push_back(std::to_string(boost::num_vertices(mcf_skeleton)) + "/" + std::to_string(boost::num_edges(mcf_skeleton)));
-          row.push_back(topology_against_genus(mcf_skeleton, genus));
-          row.push_back(fixed(c, 3));
-          write_svg(fs::path(output_folder) / (file_stem(model) + "_mcf.svg"), points, mcf_skeleton,
-                    model + " (MCF): " + raw_topology(mcf_skeleton) + ", centredness " + fixed(c, 3));
-        }
-        else
-        {
-          row.push_back("-");
-          row.push_back("error: " + mcf_error);
-          row.push_back("-");
-        }
-      }
-      else
-        for(int k = 0; k < 4; ++k) row.push_back("-");
-      print_row(md, row);
-      std::cerr << model << ": " << (ours.ok ? raw_topology(ours.skeleton) : ours.error) << "; " << describe(ours.statistics) << std::endl;
-    }
-  }
+  if(options.shapes) run_shape_suite(md, options);
+  if(options.models) run_models(md, options);
 
   const std::string text = md.str();
   std::cout << text;
-  std::ofstream(fs::path(output_folder) / "RESULTS.md") << text;
+  std::ofstream(fs::path(options.output_folder) / "RESULTS.md") << text;
   return EXIT_SUCCESS;
 }

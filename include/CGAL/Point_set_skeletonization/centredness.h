@@ -359,6 +359,168 @@ Ray_evaluation evaluate_rays(const Neighbor_search<GT>& search, const std::vecto
   return result;
 }
 
+// the polylines of the branches and their cumulative arc lengths
+struct Branch_polylines
+{
+  std::vector<std::vector<Vec3> > points;
+  std::vector<std::vector<double> > cumulative;
+  double total_length = 0;
+};
+
+inline Branch_polylines branch_polylines(const std::vector<Skeleton_branch>& branches,
+                                         const std::vector<Vec3>& vertex_position)
+{
+  Branch_polylines polylines;
+  polylines.points.resize(branches.size());
+  polylines.cumulative.resize(branches.size());
+  for(std::size_t b = 0; b < branches.size(); ++b)
+  {
+    std::vector<Vec3>& points = polylines.points[b];
+    std::vector<double>& cumulative = polylines.cumulative[b];
+    for(std::size_t v : branches[b].vertices) points.push_back(vertex_position[v]);
+    cumulative.push_back(0.);
+    for(std::size_t i = 1; i < points.size(); ++i)
+      cumulative.push_back(cumulative.back() + (points[i] - points[i - 1]).norm());
+    polylines.total_length += cumulative.back();
+  }
+  return polylines;
+}
+
+// the average spacing: mean distance to the 6 nearest neighbours, on at most 2000 points
+template <class GT>
+double estimated_average_spacing(const Neighbor_search<GT>& search, const std::vector<Vec3>& positions)
+{
+  const std::size_t stride = (std::max)(std::size_t(1), positions.size() / 2000);
+  std::vector<std::size_t> neighbors;
+  double sum = 0;
+  std::size_t count = 0;
+  for(std::size_t i = 0; i < positions.size(); i += stride)
+  {
+    search.k_nearest_of(i, 6, neighbors);
+    for(std::size_t j : neighbors) { sum += (positions[j] - positions[i]).norm(); ++count; }
+  }
+  return count > 0 ? sum / double(count) : 0.;
+}
+
+// The samples of each branch, in order along it: its end vertices (one sample per vertex,
+// shared by the branches that meet there) and the interior samples, uniform by arc length.
+// Adds them to `details.samples` (kind and branch) and their positions to `sample_position`.
+template <class GT>
+std::vector<std::vector<std::size_t> >
+place_samples(const std::vector<Skeleton_branch>& branches, const Branch_polylines& polylines,
+              const std::vector<Vec3>& vertex_position, const std::vector<std::vector<std::size_t> >& adjacency,
+              double step, Centredness_details<GT>& details, std::vector<Vec3>& sample_position)
+{
+  std::vector<std::size_t> vertex_sample(vertex_position.size(), no_index);
+  std::vector<std::vector<std::size_t> > branch_samples(branches.size());
+  auto new_sample = [&](const Vec3& p, Centredness_sample_kind kind, std::size_t branch)
+  {
+    Centredness_sample<GT> s;
+    s.kind = kind;
+    s.branch = branch;
+    details.samples.push_back(s);
+    sample_position.push_back(p);
+    return details.samples.size() - 1;
+  };
+  for(std::size_t b = 0; b < branches.size(); ++b)
+  {
+    const double length = polylines.cumulative[b].back();
+    const std::size_t minimum = branches[b].cyclic ? 3 : 2;
+    const std::size_t intervals = (std::max)(minimum, std::size_t(std::lround(step > 0 ? length / step : 0.)));
+    std::vector<std::size_t>& list = branch_samples[b];
+    const std::size_t last = branches[b].cyclic ? intervals - 1 : intervals;
+    for(std::size_t k = 0; k <= last; ++k)
+    {
+      const bool end = !branches[b].cyclic && (k == 0 || k == intervals);
+      if(end)
+      {
+        const std::size_t v = k == 0 ? branches[b].vertices.front() : branches[b].vertices.back();
+        if(vertex_sample[v] == no_index)
+          vertex_sample[v] = new_sample(vertex_position[v],
+                                        adjacency[v].size() == 1 ? Centredness_sample_kind::Endpoint
+                                                                 : Centredness_sample_kind::Junction, b);
+        list.push_back(vertex_sample[v]);
+      }
+      else
+        list.push_back(new_sample(point_at_arc_length(polylines.points[b], polylines.cumulative[b],
+                                                      length * double(k) / double(intervals)),
+                                  Centredness_sample_kind::Branch, b));
+    }
+  }
+  return branch_samples;
+}
+
+// The skeletal direction at each sample but the junctions: from the previous to the next
+// sample of its branch (to the next one at an end); zero at the junctions.
+template <class GT>
+std::vector<Vec3> sample_directions(const std::vector<Skeleton_branch>& branches,
+                                    const std::vector<std::vector<std::size_t> >& branch_samples,
+                                    const Centredness_details<GT>& details, const std::vector<Vec3>& sample_position)
+{
+  std::vector<Vec3> direction(sample_position.size(), Vec3::Zero());
+  for(std::size_t b = 0; b < branches.size(); ++b)
+  {
+    const std::vector<std::size_t>& list = branch_samples[b];
+    const std::size_t m = list.size();
+    for(std::size_t k = 0; k < m; ++k)
+    {
+      const std::size_t s = list[k];
+      if(details.samples[s].kind == Centredness_sample_kind::Junction) continue;
+      std::size_t before, after;
+      if(branches[b].cyclic) { before = list[(k + m - 1) % m]; after = list[(k + 1) % m]; }
+      else if(k == 0) { before = list[0]; after = list[1]; }
+      else if(k + 1 == m) { before = list[m - 2]; after = list[m - 1]; }
+      else { before = list[k - 1]; after = list[k + 1]; }
+      direction[s] = sample_position[after] - sample_position[before];
+    }
+  }
+  return direction;
+}
+
+// junction neighbours: the next sample into each branch
+template <class GT>
+void link_junctions(const std::vector<Skeleton_branch>& branches, const std::vector<std::vector<std::size_t> >& branch_samples,
+                    Centredness_details<GT>& details)
+{
+  for(std::size_t b = 0; b < branches.size(); ++b)
+  {
+    if(branches[b].cyclic) continue;
+    const std::vector<std::size_t>& list = branch_samples[b];
+    if(details.samples[list.front()].kind == Centredness_sample_kind::Junction)
+      details.samples[list.front()].neighbors.push_back(list[1]);
+    if(details.samples[list.back()].kind == Centredness_sample_kind::Junction)
+      details.samples[list.back()].neighbors.push_back(list[list.size() - 2]);
+  }
+}
+
+// Figure 29: a junction takes the mean of its neighbouring samples in each branch; then the
+// mean over the samples that count.
+template <class GT>
+double average_degrees(Centredness_details<GT>& details, const Centredness_options& options)
+{
+  for(Centredness_sample<GT>& sample : details.samples)
+  {
+    if(sample.kind != Centredness_sample_kind::Junction) continue;
+    double sum = 0;
+    std::size_t count = 0;
+    for(std::size_t s : sample.neighbors)
+      if(details.samples[s].is_defined) { sum += details.samples[s].value; ++count; }
+    sample.is_defined = count > 0;
+    sample.value = count > 0 ? sum / double(count) : 0.;
+  }
+
+  double sum = 0;
+  for(const Centredness_sample<GT>& sample : details.samples)
+  {
+    if(!sample.is_defined) continue;
+    if(sample.kind == Centredness_sample_kind::Junction &&
+       options.junction_rule() == Centredness_junction_rule::Exclude) continue;
+    sum += sample.value;
+    ++details.samples_used;
+  }
+  return details.samples_used > 0 ? sum / double(details.samples_used) : 0.;
+}
+
 } // namespace internal
 /// \endcond
 
@@ -448,20 +610,7 @@ double centredness(const PointRange& points,
   const double tiny = 1e-12 * (std::max)((hi - lo).norm(), 1e-300);
   const internal::Neighbor_search<GT> search(cloud);
   double hit_radius = options.hit_radius();
-  if(hit_radius == 0 && cloud.size() > 6)
-  {
-    // the average spacing: mean distance to the 6 nearest neighbours, on at most 2000 points
-    const std::size_t stride = (std::max)(std::size_t(1), cloud.size() / 2000);
-    std::vector<std::size_t> neighbors;
-    double sum = 0;
-    std::size_t count = 0;
-    for(std::size_t i = 0; i < cloud.size(); i += stride)
-    {
-      search.k_nearest_of(i, 6, neighbors);
-      for(std::size_t j : neighbors) { sum += (positions[j] - positions[i]).norm(); ++count; }
-    }
-    hit_radius = count > 0 ? sum / double(count) : 0.;
-  }
+  if(hit_radius == 0 && cloud.size() > 6) hit_radius = internal::estimated_average_spacing(search, positions);
   details.hit_radius = hit_radius;
 
   std::vector<Vec3> vertex_position(boost::num_vertices(skeleton));
@@ -471,91 +620,17 @@ double centredness(const PointRange& points,
   const std::vector<internal::Skeleton_branch> branches = internal::split_into_branches(adjacency);
   details.branches = branches.size();
 
-  // polylines and the step
-  std::vector<std::vector<Vec3> > polylines(branches.size());
-  std::vector<std::vector<double> > cumulative(branches.size());
-  double total_length = 0;
-  for(std::size_t b = 0; b < branches.size(); ++b)
-  {
-    for(std::size_t v : branches[b].vertices) polylines[b].push_back(vertex_position[v]);
-    cumulative[b].push_back(0.);
-    for(std::size_t i = 1; i < polylines[b].size(); ++i)
-      cumulative[b].push_back(cumulative[b].back() + (polylines[b][i] - polylines[b][i - 1]).norm());
-    total_length += cumulative[b].back();
-  }
+  const internal::Branch_polylines polylines = internal::branch_polylines(branches, vertex_position);
   if(branches.empty()) return 0;
   const double step = options.sampling_step() > 0 ? options.sampling_step()
-                                                  : total_length / double(options.number_of_samples());
+                                                  : polylines.total_length / double(options.number_of_samples());
   details.step = step;
 
-  // samples: one per branch end vertex (shared), and the interior ones of each branch
-  const std::size_t none = internal::no_index;
-  std::vector<std::size_t> vertex_sample(vertex_position.size(), none);
-  std::vector<Vec3> sample_position, sample_direction;
-  std::vector<std::vector<std::size_t> > branch_samples(branches.size());
-  auto new_sample = [&](const Vec3& p, Centredness_sample_kind kind, std::size_t branch)
-  {
-    Centredness_sample<GT> s;
-    s.kind = kind;
-    s.branch = branch;
-    details.samples.push_back(s);
-    sample_position.push_back(p);
-    sample_direction.push_back(Vec3::Zero());
-    return details.samples.size() - 1;
-  };
-  for(std::size_t b = 0; b < branches.size(); ++b)
-  {
-    const double length = cumulative[b].back();
-    const std::size_t minimum = branches[b].cyclic ? 3 : 2;
-    const std::size_t intervals = (std::max)(minimum, std::size_t(std::lround(step > 0 ? length / step : 0.)));
-    std::vector<std::size_t>& list = branch_samples[b];
-    const std::size_t last = branches[b].cyclic ? intervals - 1 : intervals;
-    for(std::size_t k = 0; k <= last; ++k)
-    {
-      const bool end = !branches[b].cyclic && (k == 0 || k == intervals);
-      if(end)
-      {
-        const std::size_t v = k == 0 ? branches[b].vertices.front() : branches[b].vertices.back();
-        if(vertex_sample[v] == none)
-          vertex_sample[v] = new_sample(vertex_position[v],
-                                        adjacency[v].size() == 1 ? Centredness_sample_kind::Endpoint
-                                                                 : Centredness_sample_kind::Junction, b);
-        list.push_back(vertex_sample[v]);
-      }
-      else
-        list.push_back(new_sample(internal::point_at_arc_length(polylines[b], cumulative[b], length * double(k) / double(intervals)),
-                                  Centredness_sample_kind::Branch, b));
-    }
-  }
-
-  // directions: from the neighbouring samples
-  for(std::size_t b = 0; b < branches.size(); ++b)
-  {
-    const std::vector<std::size_t>& list = branch_samples[b];
-    const std::size_t m = list.size();
-    for(std::size_t k = 0; k < m; ++k)
-    {
-      const std::size_t s = list[k];
-      if(details.samples[s].kind == Centredness_sample_kind::Junction) continue;
-      std::size_t before, after;
-      if(branches[b].cyclic) { before = list[(k + m - 1) % m]; after = list[(k + 1) % m]; }
-      else if(k == 0) { before = list[0]; after = list[1]; }
-      else if(k + 1 == m) { before = list[m - 2]; after = list[m - 1]; }
-      else { before = list[k - 1]; after = list[k + 1]; }
-      sample_direction[s] = sample_position[after] - sample_position[before];
-    }
-  }
-
-  // junction neighbours: the next sample into each branch
-  for(std::size_t b = 0; b < branches.size(); ++b)
-  {
-    if(branches[b].cyclic) continue;
-    const std::vector<std::size_t>& list = branch_samples[b];
-    if(details.samples[list.front()].kind == Centredness_sample_kind::Junction)
-      details.samples[list.front()].neighbors.push_back(list[1]);
-    if(details.samples[list.back()].kind == Centredness_sample_kind::Junction)
-      details.samples[list.back()].neighbors.push_back(list[list.size() - 2]);
-  }
+  std::vector<Vec3> sample_position;
+  const std::vector<std::vector<std::size_t> > branch_samples =
+    internal::place_samples(branches, polylines, vertex_position, adjacency, step, details, sample_position);
+  const std::vector<Vec3> sample_direction = internal::sample_directions(branches, branch_samples, details, sample_position);
+  internal::link_junctions(branches, branch_samples, details);
 
   // the degree of every non-junction sample
   for(std::size_t s = 0; s < details.samples.size(); ++s)
@@ -573,28 +648,7 @@ double centredness(const PointRange& points,
     sample.value = e.value;
   }
 
-  // Figure 29: a junction takes the mean of its neighbouring samples in each branch
-  for(Centredness_sample<GT>& sample : details.samples)
-  {
-    if(sample.kind != Centredness_sample_kind::Junction) continue;
-    double sum = 0;
-    std::size_t count = 0;
-    for(std::size_t s : sample.neighbors)
-      if(details.samples[s].is_defined) { sum += details.samples[s].value; ++count; }
-    sample.is_defined = count > 0;
-    sample.value = count > 0 ? sum / double(count) : 0.;
-  }
-
-  double sum = 0;
-  for(const Centredness_sample<GT>& sample : details.samples)
-  {
-    if(!sample.is_defined) continue;
-    if(sample.kind == Centredness_sample_kind::Junction &&
-       options.junction_rule() == Centredness_junction_rule::Exclude) continue;
-    sum += sample.value;
-    ++details.samples_used;
-  }
-  details.value = details.samples_used > 0 ? sum / double(details.samples_used) : 0.;
+  details.value = internal::average_degrees(details, options);
   return details.value;
 }
 

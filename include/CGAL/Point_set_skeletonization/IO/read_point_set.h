@@ -253,6 +253,198 @@ inline bool check_PLY_list_lengths(std::istream& is, const std::vector<PLY_eleme
   return true;
 }
 
+// Reads the declaration of a property (the words after "property") of line `line_number`.
+inline bool read_PLY_property(std::istringstream& words, std::size_t line_number,
+                              PLY_property_declaration& property, std::string& error)
+{
+  std::string type;
+  words >> type;
+  if(type == "list")
+  {
+    std::string size_type, index_type;
+    words >> size_type >> index_type >> property.name;
+    property.type = "list";
+    property.bytes = PLY_type_size(size_type, property.size_type);
+    // CGAL's reader knows lists whose length is an integer type
+    if(property.bytes == 0 || property.size_type == "float" || property.size_type == "double")
+    {
+      error = "unknown type of list length '" + size_type + "' (line " + std::to_string(line_number) + ")";
+      return false;
+    }
+    property.index_bytes = PLY_type_size(index_type, property.index_type);
+    if(property.index_bytes == 0)
+    {
+      error = "unknown property type '" + index_type + "' (line " + std::to_string(line_number) + ")";
+      return false;
+    }
+  }
+  else
+  {
+    words >> property.name;
+    property.bytes = PLY_type_size(type, property.type);
+    if(property.bytes == 0)
+    {
+      error = "unknown property type '" + type + "' (line " + std::to_string(line_number) + ")";
+      return false;
+    }
+  }
+  if(property.name.empty())
+  {
+    error = "property without a name (line " + std::to_string(line_number) + ")";
+    return false;
+  }
+  return true;
+}
+
+// Reads the header up to end_header: the format and the declared elements with their properties.
+inline bool read_PLY_declarations(std::istream& is, std::vector<PLY_element_declaration>& elements,
+                                  bool& binary, std::string& error)
+{
+  bool end_found = false;
+  std::string line;
+  std::size_t line_number = 0;
+  while(!end_found && std::getline(is, line))
+  {
+    ++line_number;
+    std::istringstream words(line);
+    std::string keyword;
+    words >> keyword;
+    if(line_number == 1)
+    {
+      if(keyword != "ply")
+      {
+        error = "not a PLY file (the first line is not \"ply\")";
+        return false;
+      }
+      continue;
+    }
+    if(line_number == 2)
+    {
+      std::string format, version;
+      words >> format >> version;
+      if(keyword != "format" || version.empty() ||
+         (format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian"))
+      {
+        error = "the second line of the PLY header is not \"format ascii|binary_little_endian|binary_big_endian VERSION\"";
+        return false;
+      }
+      binary = format != "ascii";
+      continue;
+    }
+    if(keyword == "element")
+    {
+      std::string name, count;
+      words >> name >> count;
+      PLY_element_declaration element;
+      element.name = name;
+      if(name.empty() || !parse_count(count, element.count))
+      {
+        error = "the count of element '" + name + "' is not a non-negative integer: '" + count + "'";
+        return false;
+      }
+      elements.push_back(element);
+    }
+    else if(keyword == "property")
+    {
+      if(elements.empty())
+      {
+        error = "property before any element (line " + std::to_string(line_number) + ")";
+        return false;
+      }
+      PLY_property_declaration property;
+      if(!read_PLY_property(words, line_number, property, error)) return false;
+      elements.back().properties.push_back(property);
+    }
+    else if(keyword == "end_header")
+      end_found = true;
+    // comment, obj_info and other lines are ignored, as CGAL's reader does
+  }
+  if(line_number == 0)
+  {
+    error = "not a PLY file (empty)";
+    return false;
+  }
+  if(!end_found)
+  {
+    error = "the PLY header has no end_header line";
+    return false;
+  }
+  return true;
+}
+
+// The vertex element, if there is exactly one and CGAL's reader can read its coordinates and
+// normals; null otherwise, with `error` set.
+inline const PLY_element_declaration* checked_PLY_vertex_element(const std::vector<PLY_element_declaration>& elements,
+                                                                 std::string& error)
+{
+  const PLY_element_declaration* vertex = nullptr;
+  for(const PLY_element_declaration& e : elements)
+    if(e.name == "vertex" || e.name == "vertices")
+    {
+      if(vertex != nullptr)
+      {
+        error = "more than one vertex element";
+        return nullptr;
+      }
+      vertex = &e;
+    }
+  if(vertex == nullptr)
+  {
+    error = "no vertex element";
+    return nullptr;
+  }
+  static const char* const coordinates[3] = { "x", "y", "z" };
+  static const char* const normals[3] = { "nx", "ny", "nz" };
+  std::string missing;
+  for(const char* name : coordinates)
+    if(vertex->property(name) == nullptr) missing += missing.empty() ? name : std::string(", ") + name;
+  if(!missing.empty())
+  {
+    error = "no x, y, z properties in the vertex element (missing: " + missing + ")";
+    return nullptr;
+  }
+  error = PLY_triple_error(*vertex, coordinates, "x, y, z", std::string());
+  if(error.empty() && vertex->property("nx") && vertex->property("ny") && vertex->property("nz"))
+    error = PLY_triple_error(*vertex, normals, "nx, ny, nz", vertex->property("x")->type);
+  if(!error.empty()) return nullptr;
+  // CGAL's reader finds a repeated name's first property, and dereferences a null pointer when
+  // the other one has another type
+  for(std::size_t i = 0; i < vertex->properties.size(); ++i)
+    for(std::size_t j = 0; j < i; ++j)
+      if(vertex->properties[i].name == vertex->properties[j].name)
+      {
+        error = "property '" + vertex->properties[i].name + "' twice in the vertex element";
+        return nullptr;
+      }
+  return vertex;
+}
+
+// Whether the count of every element fits in the `remaining` bytes after the header.
+inline bool check_PLY_counts(const std::vector<PLY_element_declaration>& elements, const PLY_element_declaration* vertex,
+                             bool binary, unsigned long long remaining, std::string& error)
+{
+  for(const PLY_element_declaration& e : elements)
+  {
+    unsigned long long at_most = 0;
+    if(binary)
+    {
+      unsigned long long bytes = 0;
+      for(const PLY_property_declaration& p : e.properties) bytes += p.bytes;
+      at_most = remaining / (std::max)(bytes, 1ull);
+    }
+    else
+      at_most = (remaining + 1) / (2 * (std::max)(e.properties.size(), std::size_t(1)));
+    if(e.count > at_most)
+    {
+      const std::string what = &e == vertex ? std::string(" vertices") : " items of element '" + e.name + "'";
+      error = "the header announces " + std::to_string(e.count) + what + " but the file holds at most " +
+              std::to_string(at_most);
+      return false;
+    }
+  }
+  return true;
+}
+
 inline std::string to_lower(std::string text)
 {
   std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return char(std::tolower(c)); });
@@ -311,151 +503,10 @@ inline bool check_PLY_header(std::istream& is, std::string& error)
   internal::Stream_position_guard restore(is, start);
 
   std::vector<internal::PLY_element_declaration> elements;
-  bool binary = false, end_found = false;
-  std::string line;
-  std::size_t line_number = 0;
-  while(!end_found && std::getline(is, line))
-  {
-    ++line_number;
-    std::istringstream words(line);
-    std::string keyword;
-    words >> keyword;
-    if(line_number == 1)
-    {
-      if(keyword != "ply")
-      {
-        error = "not a PLY file (the first line is not \"ply\")";
-        return false;
-      }
-      continue;
-    }
-    if(line_number == 2)
-    {
-      std::string format, version;
-      words >> format >> version;
-      if(keyword != "format" || version.empty() ||
-         (format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian"))
-      {
-        error = "the second line of the PLY header is not \"format ascii|binary_little_endian|binary_big_endian VERSION\"";
-        return false;
-      }
-      binary = format != "ascii";
-      continue;
-    }
-    if(keyword == "element")
-    {
-      std::string name, count;
-      words >> name >> count;
-      internal::PLY_element_declaration element;
-      element.name = name;
-      if(name.empty() || !internal::parse_count(count, element.count))
-      {
-        error = "the count of element '" + name + "' is not a non-negative integer: '" + count + "'";
-        return false;
-      }
-      elements.push_back(element);
-    }
-    else if(keyword == "property")
-    {
-      if(elements.empty())
-      {
-        error = "property before any element (line " + std::to_string(line_number) + ")";
-        return false;
-      }
-      internal::PLY_property_declaration property;
-      std::string type;
-      words >> type;
-      if(type == "list")
-      {
-        std::string size_type, index_type;
-        words >> size_type >> index_type >> property.name;
-        property.type = "list";
-        property.bytes = internal::PLY_type_size(size_type, property.size_type);
-        // CGAL's reader knows lists whose length is an integer type
-        if(property.bytes == 0 || property.size_type == "float" || property.size_type == "double")
-        {
-          error = "unknown type of list length '" + size_type + "' (line " + std::to_string(line_number) + ")";
-          return false;
-        }
-        property.index_bytes = internal::PLY_type_size(index_type, property.index_type);
-        if(property.index_bytes == 0)
-        {
-          error = "unknown property type '" + index_type + "' (line " + std::to_string(line_number) + ")";
-          return false;
-        }
-      }
-      else
-      {
-        words >> property.name;
-        property.bytes = internal::PLY_type_size(type, property.type);
-        if(property.bytes == 0)
-        {
-          error = "unknown property type '" + type + "' (line " + std::to_string(line_number) + ")";
-          return false;
-        }
-      }
-      if(property.name.empty())
-      {
-        error = "property without a name (line " + std::to_string(line_number) + ")";
-        return false;
-      }
-      elements.back().properties.push_back(property);
-    }
-    else if(keyword == "end_header")
-      end_found = true;
-    // comment, obj_info and other lines are ignored, as CGAL's reader does
-  }
-  if(line_number == 0)
-  {
-    error = "not a PLY file (empty)";
-    return false;
-  }
-  if(!end_found)
-  {
-    error = "the PLY header has no end_header line";
-    return false;
-  }
-
-  // the vertex element
-  const internal::PLY_element_declaration* vertex = nullptr;
-  for(const internal::PLY_element_declaration& e : elements)
-    if(e.name == "vertex" || e.name == "vertices")
-    {
-      if(vertex != nullptr)
-      {
-        error = "more than one vertex element";
-        return false;
-      }
-      vertex = &e;
-    }
-  if(vertex == nullptr)
-  {
-    error = "no vertex element";
-    return false;
-  }
-  static const char* const coordinates[3] = { "x", "y", "z" };
-  static const char* const normals[3] = { "nx", "ny", "nz" };
-  std::string missing;
-  for(const char* name : coordinates)
-    if(vertex->property(name) == nullptr) missing += missing.empty() ? name : std::string(", ") + name;
-  if(!missing.empty())
-  {
-    error = "no x, y, z properties in the vertex element (missing: " + missing + ")";
-    return false;
-  }
-  error = internal::PLY_triple_error(*vertex, coordinates, "x, y, z", std::string());
-  if(error.empty() && vertex->property("nx") && vertex->property("ny") && vertex->property("nz"))
-    error = internal::PLY_triple_error(*vertex, normals, "nx, ny, nz", vertex->property("x")->type);
-  if(!error.empty()) return false;
-  // CGAL's reader finds a repeated name's first property, and dereferences a null pointer when
-  // the other one has another type
-  for(std::size_t i = 0; i < vertex->properties.size(); ++i)
-    for(std::size_t j = 0; j < i; ++j)
-      if(vertex->properties[i].name == vertex->properties[j].name)
-      {
-        error = "property '" + vertex->properties[i].name + "' twice in the vertex element";
-        return false;
-      }
+  bool binary = false;
+  if(!internal::read_PLY_declarations(is, elements, binary, error)) return false;
+  const internal::PLY_element_declaration* vertex = internal::checked_PLY_vertex_element(elements, error);
+  if(vertex == nullptr) return false;
 
   // the counts against the bytes after the header
   const long long remaining = internal::remaining_bytes(is);
@@ -464,25 +515,8 @@ inline bool check_PLY_header(std::istream& is, std::string& error)
     error = "the stream is not seekable";
     return false;
   }
-  for(const internal::PLY_element_declaration& e : elements)
-  {
-    unsigned long long at_most = 0;
-    if(binary)
-    {
-      unsigned long long bytes = 0;
-      for(const internal::PLY_property_declaration& p : e.properties) bytes += p.bytes;
-      at_most = static_cast<unsigned long long>(remaining) / (std::max)(bytes, 1ull);
-    }
-    else
-      at_most = (static_cast<unsigned long long>(remaining) + 1) / (2 * (std::max)(e.properties.size(), std::size_t(1)));
-    if(e.count > at_most)
-    {
-      const std::string what = &e == vertex ? std::string(" vertices") : " items of element '" + e.name + "'";
-      error = "the header announces " + std::to_string(e.count) + what + " but the file holds at most " +
-              std::to_string(at_most);
-      return false;
-    }
-  }
+  if(!internal::check_PLY_counts(elements, vertex, binary, static_cast<unsigned long long>(remaining), error))
+    return false;
 
   // the lengths of the lists, in the data
   is.clear();

@@ -190,6 +190,15 @@ inline void write_svg_attribute(std::ostream& os, const char* name, double value
   os << '"';
 }
 
+inline void extend_box(const Coordinates& c, Coordinates& box_min, Coordinates& box_max)
+{
+  for(int k = 0; k < 3; ++k)
+  {
+    box_min[k] = (std::min)(box_min[k], c[k]);
+    box_max[k] = (std::max)(box_max[k], c[k]);
+  }
+}
+
 template <class Iterator, class PointMap, class GT>
 void collect_svg_points(Iterator first, Iterator beyond, PointMap point_map, const GT& traits,
                         std::size_t max_drawn, std::vector<Coordinates>& drawn,
@@ -203,14 +212,150 @@ void collect_svg_points(Iterator first, Iterator beyond, PointMap point_map, con
   for(Iterator it = first; it != beyond; ++it, ++i)
   {
     const Coordinates c = point_coordinates(traits, get(point_map, *it));
-    for(int k = 0; k < 3; ++k)
-    {
-      box_min[k] = (std::min)(box_min[k], c[k]);
-      box_max[k] = (std::max)(box_max[k], c[k]);
-    }
+    extend_box(c, box_min, box_max);
     if(i % stride == 0)
       drawn.push_back(c);
   }
+}
+
+// Layout in px: three panels of `panel_width` x `panel_height()` with a label band on top
+// and a square drawing area of side `drawing_size()` inside it, and a caption line below.
+struct Svg_layout
+{
+  double margin = 10, panel_width = 320, label_height = 24, padding = 15, caption_height = 24;
+
+  double panel_height() const { return label_height + panel_width; }
+  double drawing_size() const { return panel_width - 2 * padding; }
+  double width() const { return 4 * margin + 3 * panel_width; }
+  double height() const { return 2 * margin + panel_height() + caption_height + margin / 2; }
+  double panel_left(int p) const { return margin + p * (panel_width + margin); }
+};
+
+const int svg_grey_levels = 12;
+
+inline void write_svg_header(std::ostream& os, const Svg_layout& layout, const std::string& caption)
+{
+  os << "<?xml version=\"1.0\" encoding=\"UTF-8\" standalone=\"no\"?>\n"
+     << "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\"";
+  write_svg_attribute(os, "width", layout.width());
+  write_svg_attribute(os, "height", layout.height());
+  os << " viewBox=\"0 0 ";
+  write_svg_number(os, layout.width());
+  os << ' ';
+  write_svg_number(os, layout.height());
+  os << "\">\n";
+  os << "<title>";
+  write_xml_escaped(os, caption);
+  os << "</title>\n";
+  os << "<rect width=\"100%\" height=\"100%\" fill=\"#f4f4f4\"/>\n";
+}
+
+// the frame of a panel and its two labels (the view's name and its axes)
+inline void write_svg_panel_frame(std::ostream& os, const Svg_layout& layout, const Svg_view& view,
+                                  double left, double top)
+{
+  os << "<rect class=\"panel\"";
+  write_svg_attribute(os, "x", left);
+  write_svg_attribute(os, "y", top);
+  write_svg_attribute(os, "width", layout.panel_width);
+  write_svg_attribute(os, "height", layout.panel_height());
+  os << " fill=\"white\" stroke=\"#8c8c8c\" stroke-width=\"1\"/>\n";
+
+  os << "<text class=\"label\"";
+  write_svg_attribute(os, "x", left + 8);
+  write_svg_attribute(os, "y", top + 17);
+  os << " font-family=\"sans-serif\" font-size=\"14\" font-weight=\"bold\" fill=\"#303030\">"
+     << view.label << "</text>\n";
+  os << "<text";
+  write_svg_attribute(os, "x", left + layout.panel_width - 8);
+  write_svg_attribute(os, "y", top + 17);
+  os << " text-anchor=\"end\" font-family=\"sans-serif\" font-size=\"11\" fill=\"#808080\">"
+     << view.axes << "</text>\n";
+}
+
+// the points of one panel, as dots in grey levels by depth
+inline void write_svg_points(std::ostream& os, const Svg_panel& panel, const std::vector<Coordinates>& drawn,
+                             const Coordinates& box_min, const Coordinates& box_max)
+{
+  const Svg_view& view = panel.view;
+  // Painter's order: the farthest (lightest) grey level first, so near points stay on top.
+  const double depth_low = view.depth_sign > 0 ? box_min[view.depth_axis] : -box_max[view.depth_axis];
+  const double depth_range = box_max[view.depth_axis] - box_min[view.depth_axis];
+  std::vector<std::vector<const Coordinates*> > levels(svg_grey_levels);
+  for(const Coordinates& c : drawn)
+  {
+    const double nearness = depth_range > 0
+                              ? (view.depth_sign * c[view.depth_axis] - depth_low) / depth_range
+                              : 0.5;
+    const int level = (std::min)(svg_grey_levels - 1,
+                                 (std::max)(0, static_cast<int>(nearness * svg_grey_levels)));
+    levels[level].push_back(&c);
+  }
+  os << "<g class=\"points\" fill=\"none\" stroke-width=\"1.6\" stroke-linecap=\"round\">\n";
+  for(int level = 0; level < svg_grey_levels; ++level)
+  {
+    if(levels[level].empty())
+      continue;
+    // From light grey (far) to dark grey (near).
+    const int grey = 212 - (level * 112) / (svg_grey_levels - 1);
+    os << "<path stroke=\"rgb(" << grey << ',' << grey << ',' << grey << ")\" d=\"";
+    for(const Coordinates* c : levels[level])
+    {
+      // A zero-length segment with round caps is a dot, at a third of a circle's size.
+      os << 'M';
+      write_svg_number(os, panel.x(*c));
+      os << ' ';
+      write_svg_number(os, panel.y(*c));
+      os << "h0";
+    }
+    os << "\"/>\n";
+  }
+  os << "</g>\n";
+}
+
+// a circle of radius `radius` on each vertex whose degree passes `selected`
+template <class Graph, class Degree_test>
+void write_svg_circles(std::ostream& os, const Svg_panel& panel, const Graph& skeleton,
+                       const std::vector<Coordinates>& vertex_coordinates, Degree_test selected,
+                       const char* radius)
+{
+  for(auto v : boost::make_iterator_range(boost::vertices(skeleton)))
+    if(selected(boost::degree(v, skeleton)))
+    {
+      os << "<circle";
+      write_svg_attribute(os, "cx", panel.x(vertex_coordinates[v]));
+      write_svg_attribute(os, "cy", panel.y(vertex_coordinates[v]));
+      os << " r=\"" << radius << "\"/>\n";
+    }
+}
+
+// the skeleton in one panel: edges, then endpoints, then junctions
+template <class Graph>
+void write_svg_skeleton(std::ostream& os, const Svg_panel& panel, const Graph& skeleton,
+                        const std::vector<Coordinates>& vertex_coordinates)
+{
+  os << "<g class=\"skeleton\" stroke=\"crimson\" stroke-width=\"2.5\" stroke-linecap=\"round\">\n";
+  for(auto e : boost::make_iterator_range(boost::edges(skeleton)))
+  {
+    const Coordinates& a = vertex_coordinates[boost::source(e, skeleton)];
+    const Coordinates& b = vertex_coordinates[boost::target(e, skeleton)];
+    os << "<line";
+    write_svg_attribute(os, "x1", panel.x(a));
+    write_svg_attribute(os, "y1", panel.y(a));
+    write_svg_attribute(os, "x2", panel.x(b));
+    write_svg_attribute(os, "y2", panel.y(b));
+    os << "/>\n";
+  }
+  os << "</g>\n";
+
+  typedef typename boost::graph_traits<Graph>::degree_size_type Degree;
+  os << "<g class=\"endpoints\" fill=\"#1f5fd6\" stroke=\"white\" stroke-width=\"0.8\">\n";
+  write_svg_circles(os, panel, skeleton, vertex_coordinates, [](Degree d) { return d == 1; }, "3");
+  os << "</g>\n";
+
+  os << "<g class=\"junctions\" fill=\"#ff8c00\" stroke=\"#5a3000\" stroke-width=\"1\">\n";
+  write_svg_circles(os, panel, skeleton, vertex_coordinates, [](Degree d) { return d >= 3; }, "5");
+  os << "</g>\n";
 }
 
 } // namespace internal
@@ -397,21 +542,11 @@ bool write_SVG(std::ostream& os,
                const Skeleton<GT>& skeleton,
                const std::string& caption)
 {
-  typedef Skeleton<GT> Graph;
-  typedef typename boost::graph_traits<Graph>::vertex_descriptor vertex_descriptor;
-  typedef typename boost::graph_traits<Graph>::edge_descriptor edge_descriptor;
+  typedef typename boost::graph_traits<Skeleton<GT> >::vertex_descriptor vertex_descriptor;
   typedef internal::Coordinates Coordinates;
 
-  // Layout in px: three panels of `panel_width` x `panel_height` with a label band on top
-  // and a square drawing area of side `drawing_size` inside it.
-  const double margin = 10, panel_width = 320, label_height = 24, padding = 15;
-  const double panel_height = label_height + panel_width;
-  const double drawing_size = panel_width - 2 * padding;
-  const double caption_height = 24;
-  const double width = 4 * margin + 3 * panel_width;
-  const double height = 2 * margin + panel_height + caption_height + margin / 2;
+  const internal::Svg_layout layout;
   const std::size_t max_drawn_points = 20000;
-  const int number_of_grey_levels = 12;
 
   const GT traits;
   const double infinity = std::numeric_limits<double>::infinity();
@@ -426,13 +561,8 @@ bool write_SVG(std::ostream& os,
   vertex_coordinates.reserve(boost::num_vertices(skeleton));
   for(vertex_descriptor v : boost::make_iterator_range(boost::vertices(skeleton)))
   {
-    const Coordinates c = internal::point_coordinates(traits, skeleton[v].point);
-    vertex_coordinates.push_back(c);
-    for(int k = 0; k < 3; ++k)
-    {
-      box_min[k] = (std::min)(box_min[k], c[k]);
-      box_max[k] = (std::max)(box_max[k], c[k]);
-    }
+    vertex_coordinates.push_back(internal::point_coordinates(traits, skeleton[v].point));
+    internal::extend_box(vertex_coordinates.back(), box_min, box_max);
   }
 
   Coordinates box_center = {{ 0, 0, 0 }};
@@ -443,7 +573,7 @@ bool write_SVG(std::ostream& os,
       box_center[k] = (box_min[k] + box_max[k]) / 2;
       extent = (std::max)(extent, box_max[k] - box_min[k]);
     }
-  const double scale = extent > 0 ? drawing_size / extent : 1;
+  const double scale = extent > 0 ? layout.drawing_size() / extent : 1;
 
   const internal::Svg_view views[3] = {
     { "front", "x right, y up", 0, 1, 1., 2, 1. },
@@ -452,125 +582,26 @@ bool write_SVG(std::ostream& os,
   };
 
   internal::Stream_format_guard guard(os, 6);
+  internal::write_svg_header(os, layout, caption);
 
-  os << "<?xml version=\"1.0\" encoding=\"UTF-8\" standalone=\"no\"?>\n"
-     << "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\"";
-  internal::write_svg_attribute(os, "width", width);
-  internal::write_svg_attribute(os, "height", height);
-  os << " viewBox=\"0 0 ";
-  internal::write_svg_number(os, width);
-  os << ' ';
-  internal::write_svg_number(os, height);
-  os << "\">\n";
-  os << "<title>";
-  internal::write_xml_escaped(os, caption);
-  os << "</title>\n";
-  os << "<rect width=\"100%\" height=\"100%\" fill=\"#f4f4f4\"/>\n";
-
-  std::vector<std::vector<const Coordinates*> > levels(number_of_grey_levels);
   for(int p = 0; p < 3; ++p)
   {
-    const internal::Svg_view& view = views[p];
-    const double left = margin + p * (panel_width + margin);
-    const double top = margin;
-    const internal::Svg_panel panel = { view,
-                                        left + panel_width / 2,
-                                        top + label_height + panel_width / 2,
+    const double left = layout.panel_left(p);
+    const double top = layout.margin;
+    const internal::Svg_panel panel = { views[p],
+                                        left + layout.panel_width / 2,
+                                        top + layout.label_height + layout.panel_width / 2,
                                         box_center, scale };
-
-    os << "<g class=\"view\">\n<rect class=\"panel\"";
-    internal::write_svg_attribute(os, "x", left);
-    internal::write_svg_attribute(os, "y", top);
-    internal::write_svg_attribute(os, "width", panel_width);
-    internal::write_svg_attribute(os, "height", panel_height);
-    os << " fill=\"white\" stroke=\"#8c8c8c\" stroke-width=\"1\"/>\n";
-
-    os << "<text class=\"label\"";
-    internal::write_svg_attribute(os, "x", left + 8);
-    internal::write_svg_attribute(os, "y", top + 17);
-    os << " font-family=\"sans-serif\" font-size=\"14\" font-weight=\"bold\" fill=\"#303030\">"
-       << view.label << "</text>\n";
-    os << "<text";
-    internal::write_svg_attribute(os, "x", left + panel_width - 8);
-    internal::write_svg_attribute(os, "y", top + 17);
-    os << " text-anchor=\"end\" font-family=\"sans-serif\" font-size=\"11\" fill=\"#808080\">"
-       << view.axes << "</text>\n";
-
-    // Painter's order: the farthest (lightest) grey level first, so near points stay on top.
-    const double depth_low = view.depth_sign > 0 ? box_min[view.depth_axis] : -box_max[view.depth_axis];
-    const double depth_range = box_max[view.depth_axis] - box_min[view.depth_axis];
-    for(std::vector<const Coordinates*>& level : levels)
-      level.clear();
-    for(const Coordinates& c : drawn)
-    {
-      const double nearness = depth_range > 0
-                                ? (view.depth_sign * c[view.depth_axis] - depth_low) / depth_range
-                                : 0.5;
-      const int level = (std::min)(number_of_grey_levels - 1,
-                                   (std::max)(0, static_cast<int>(nearness * number_of_grey_levels)));
-      levels[level].push_back(&c);
-    }
-    os << "<g class=\"points\" fill=\"none\" stroke-width=\"1.6\" stroke-linecap=\"round\">\n";
-    for(int level = 0; level < number_of_grey_levels; ++level)
-    {
-      if(levels[level].empty())
-        continue;
-      // From light grey (far) to dark grey (near).
-      const int grey = 212 - (level * 112) / (number_of_grey_levels - 1);
-      os << "<path stroke=\"rgb(" << grey << ',' << grey << ',' << grey << ")\" d=\"";
-      for(const Coordinates* c : levels[level])
-      {
-        // A zero-length segment with round caps is a dot, at a third of a circle's size.
-        os << 'M';
-        internal::write_svg_number(os, panel.x(*c));
-        os << ' ';
-        internal::write_svg_number(os, panel.y(*c));
-        os << "h0";
-      }
-      os << "\"/>\n";
-    }
+    os << "<g class=\"view\">\n";
+    internal::write_svg_panel_frame(os, layout, views[p], left, top);
+    internal::write_svg_points(os, panel, drawn, box_min, box_max);
+    internal::write_svg_skeleton(os, panel, skeleton, vertex_coordinates);
     os << "</g>\n";
-
-    os << "<g class=\"skeleton\" stroke=\"crimson\" stroke-width=\"2.5\" stroke-linecap=\"round\">\n";
-    for(edge_descriptor e : boost::make_iterator_range(boost::edges(skeleton)))
-    {
-      const Coordinates& a = vertex_coordinates[boost::source(e, skeleton)];
-      const Coordinates& b = vertex_coordinates[boost::target(e, skeleton)];
-      os << "<line";
-      internal::write_svg_attribute(os, "x1", panel.x(a));
-      internal::write_svg_attribute(os, "y1", panel.y(a));
-      internal::write_svg_attribute(os, "x2", panel.x(b));
-      internal::write_svg_attribute(os, "y2", panel.y(b));
-      os << "/>\n";
-    }
-    os << "</g>\n";
-
-    os << "<g class=\"endpoints\" fill=\"#1f5fd6\" stroke=\"white\" stroke-width=\"0.8\">\n";
-    for(vertex_descriptor v : boost::make_iterator_range(boost::vertices(skeleton)))
-      if(boost::degree(v, skeleton) == 1)
-      {
-        os << "<circle";
-        internal::write_svg_attribute(os, "cx", panel.x(vertex_coordinates[v]));
-        internal::write_svg_attribute(os, "cy", panel.y(vertex_coordinates[v]));
-        os << " r=\"3\"/>\n";
-      }
-    os << "</g>\n";
-
-    os << "<g class=\"junctions\" fill=\"#ff8c00\" stroke=\"#5a3000\" stroke-width=\"1\">\n";
-    for(vertex_descriptor v : boost::make_iterator_range(boost::vertices(skeleton)))
-      if(boost::degree(v, skeleton) >= 3)
-      {
-        os << "<circle";
-        internal::write_svg_attribute(os, "cx", panel.x(vertex_coordinates[v]));
-        internal::write_svg_attribute(os, "cy", panel.y(vertex_coordinates[v]));
-        os << " r=\"5\"/>\n";
-      }
-    os << "</g>\n</g>\n";
   }
 
   os << "<text class=\"caption\"";
-  internal::write_svg_attribute(os, "x", margin);
-  internal::write_svg_attribute(os, "y", margin + panel_height + 0.75 * caption_height);
+  internal::write_svg_attribute(os, "x", layout.margin);
+  internal::write_svg_attribute(os, "y", layout.margin + layout.panel_height() + 0.75 * layout.caption_height);
   os << " font-family=\"sans-serif\" font-size=\"14\" fill=\"#202020\">";
   internal::write_xml_escaped(os, caption);
   os << "</text>\n</svg>\n";
