@@ -1,4 +1,4 @@
-// Performance benchmark of Point_set_skeletonization (issue "Performance").
+// Performance benchmark of Point_set_skeletonization.
 //
 // For point clouds sampled uniformly by area from closed meshes (man.off and elephant.off by
 // default) at several sizes, runs the whole pipeline once with CGAL::Sequential_tag and once
@@ -70,7 +70,7 @@ typedef CGAL::Surface_mesh<Point_3> Mesh;
 
 const char* const child_flag = "--internal-child-run";
 
-// The stages that loop over the input points or the feature points (the issue's list:
+// The stages that loop over the input points or the feature points (the loops of
 // jet fitting, PCA, feature extremes, relevant-point search, correspondence); their summed
 // time gives the parallel speedup "on the per-point stages".
 const std::set<std::string> per_point_stages = {"input", "normals", "features", "normal optimization",

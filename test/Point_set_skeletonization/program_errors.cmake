@@ -54,7 +54,7 @@ expect_failure(nonfinite "non-finite|cannot read" "${WORK_DIR}/nonfinite.ply")
 expect_failure(unknown_option "unrecognised|unrecognized|unknown" "--no-such-option" "${SAMPLE}")
 expect_failure(bad_value "not a number" "--pruning-threshold" "abc" "${SAMPLE}")
 
-# Issue #8 (robustness): formats, properties, tiny and degenerate clouds, extreme coordinates
+# Robustness: formats, properties, tiny and degenerate clouds, extreme coordinates
 # and input normals of zero length.
 file(READ "${SAMPLE}" sample_text)
 file(WRITE "${WORK_DIR}/unknown_extension.abc" "${sample_text}")
@@ -138,7 +138,7 @@ expect_failure(no_extension "cannot read" "${WORK_DIR}/no_extension")
 expect_failure(xyz_named_off "cannot read" "${WORK_DIR}/xyz_named.off")
 # PLY headers that CGAL 5.5's reader crashes on (a property before any element, coordinates of
 # different types), reserves billions of vertices for, or reads as points at the origin (no x,
-# y, z): IO/read_point_set.h refuses them with the reason (issue #8)
+# y, z): IO/read_point_set.h refuses them with the reason
 file(WRITE "${WORK_DIR}/property_before_element.ply"
      "ply\nformat ascii 1.0\nproperty float x\nelement vertex 1\nproperty float y\nproperty float z\nend_header\n1 2 3\n")
 file(WRITE "${WORK_DIR}/mixed_types.ply"

@@ -651,30 +651,40 @@ TEST_CASE("Cylinder with analytic normals: the ray tube removes the bias of the 
   CHECK(mean(offsets(PSS::Relevant_point_rule::Paper_nearest, PSS::Centroid_rule::Midpoint)) == Approx(0.50).margin(0.03));
 }
 
-TEST_CASE("Pipeline normals: centroids of a cylinder lie on its axis", "[centroids]")
+namespace {
+
+// the centroids of a sample of the cylinder of radius r along z, z in [0, length] (normals
+// estimated), and their distances to its axis
+struct Cylinder_centroids
 {
-  const double r = 1;
-  const Sample s = open_cylinder(10000, r, 8);
+  std::size_t count;
+  Axis_error error;
+};
+
+Cylinder_centroids cylinder_centroids(const Sample& s, double r, double length)
+{
   Points points = to_points(s.points);
   Skeletonization sk(points);
   sk.shift_feature_points();
-  const Axis_error e = axis_error(centroids_of(sk), {{V(0, 0, 0), V(0, 0, 8), r}}, r);
-  INFO("cylinder: " << sk.number_of_centroids() << " centroids, mean " << e.mean << " r, max " << e.max << " r");
-  CHECK(sk.number_of_centroids() > 200);
-  CHECK(e.mean < 0.05);
+  return {sk.number_of_centroids(), axis_error(centroids_of(sk), {{V(0, 0, 0), V(0, 0, length), r}}, r)};
+}
+
+} // namespace
+
+TEST_CASE("Pipeline normals: centroids of a cylinder lie on its axis", "[centroids]")
+{
+  const Cylinder_centroids c = cylinder_centroids(open_cylinder(10000, 1, 8), 1, 8);
+  INFO("cylinder: " << c.count << " centroids, mean " << c.error.mean << " r, max " << c.error.max << " r");
+  CHECK(c.count > 200);
+  CHECK(c.error.mean < 0.05);
 }
 
 TEST_CASE("Pipeline normals: no centroid of a capped cylinder strays from the axis", "[centroids]")
 {
-  const double r = 1;
-  const Sample s = capped_cylinder(10000, r, 10);
-  Points points = to_points(s.points);
-  Skeletonization sk(points);
-  sk.shift_feature_points();
-  const Axis_error e = axis_error(centroids_of(sk), {{V(0, 0, 0), V(0, 0, 10), r}}, r);
-  INFO("capped cylinder: " << sk.number_of_centroids() << " centroids, mean " << e.mean << " r, max " << e.max << " r");
-  CHECK(sk.number_of_centroids() > 200);
-  CHECK(e.max <= 0.1);
+  const Cylinder_centroids c = cylinder_centroids(capped_cylinder(10000, 1, 10), 1, 10);
+  INFO("capped cylinder: " << c.count << " centroids, mean " << c.error.mean << " r, max " << c.error.max << " r");
+  CHECK(c.count > 200);
+  CHECK(c.error.max <= 0.1);
 }
 
 TEST_CASE("Pipeline normals: centroids of a torus lie on its core circle", "[centroids]")

@@ -7,7 +7,7 @@
 // Author(s) : Point_set_skeletonization developers
 
 // Tests of the skeleton writers: each format is written to a string and parsed back; and of
-// the point file reader (read_point_set.h), on the malformed PLY headers of issue #8.
+// the point file reader (read_point_set.h), on malformed PLY headers.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Simple_cartesian.h>

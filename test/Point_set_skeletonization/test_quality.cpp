@@ -1,4 +1,4 @@
-// Quality suite (issue "Quality suite"): the centredness criterion of Section 7.2 of the
+// Quality suite: the centredness criterion of Section 7.2 of the
 // paper, the ground-truth shape generator, and a fast subset of the quality targets run
 // through the whole skeletonizer. Fixed seeds everywhere; tolerances are derived from the
 // geometry in the comments next to them.
@@ -535,42 +535,38 @@ TEST_CASE("Quality: clean capped cylinder, exact topology and centredness >= 0.9
   CHECK(run.centredness >= 0.98);
 }
 
+namespace {
+
+// the skeleton of a clean sample of n points (seed 21) has the expected topology and a
+// centredness of at least 0.90, which allows a mean offset of about 0.08 r (analytic: 0.1 r
+// gives 0.88)
+void check_clean_shape(const Shape& shape, std::size_t n)
+{
+  const Sample clean = GT_shapes::sample_surface(shape, n, 21);
+  const Quality_run run(shape, clean, clean);
+  INFO(shape.name() << ": " << run.report());
+  CHECK(run.errors.topology_matches);
+  CHECK(run.centredness >= 0.90);
+}
+
+} // namespace
+
 TEST_CASE("Quality: clean Y, torus and stick human, exact topology and centredness >= 0.90", "[quality][pipeline]")
 {
-  struct Case { Shape shape; std::size_t n; };
-  const std::vector<Case> cases = {{GT_shapes::y_shape<K>(), 20000}, {GT_shapes::torus<K>(), 20000},
-                                   {GT_shapes::stick_human<K>(), 30000}};
-  for(const Case& c : cases)
-  {
-    const Sample clean = GT_shapes::sample_surface(c.shape, c.n, 21);
-    const Quality_run run(c.shape, clean, clean);
-    INFO(c.shape.name() << ": " << run.report());
-    CHECK(run.errors.topology_matches);
-    // 0.90 allows a mean offset of about 0.08 r (analytic: 0.1 r gives 0.88)
-    CHECK(run.centredness >= 0.90);
-  }
+  check_clean_shape(GT_shapes::y_shape<K>(), 20000);
+  check_clean_shape(GT_shapes::torus<K>(), 20000);
+  check_clean_shape(GT_shapes::stick_human<K>(), 30000);
 }
 
 TEST_CASE("Quality: centredness >= 0.90 on the other clean tube shapes", "[quality][pipeline]")
 {
   for(const Shape& shape : {GT_shapes::bent_tube<K>(), GT_shapes::helix<K>(), GT_shapes::star<K>(), GT_shapes::genus_two<K>()})
-  {
-    const Sample clean = GT_shapes::sample_surface(shape, 20000, 21);
-    const Quality_run run(shape, clean, clean);
-    INFO(shape.name() << ": " << run.report());
-    CHECK(run.errors.topology_matches);
-    CHECK(run.centredness >= 0.90);
-  }
+    check_clean_shape(shape, 20000);
 }
 
 TEST_CASE("Quality: centredness >= 0.90 on the clean binary tree", "[quality][pipeline]")
 {
-  const Shape shape = GT_shapes::binary_tree<K>();
-  const Sample clean = GT_shapes::sample_surface(shape, 20000, 21);
-  const Quality_run run(shape, clean, clean);
-  INFO(run.report());
-  CHECK(run.errors.topology_matches);
-  CHECK(run.centredness >= 0.90);
+  check_clean_shape(GT_shapes::binary_tree<K>(), 20000);
 }
 
 TEST_CASE("Quality: the Y keeps its topology under 0.3% noise, 20% removal and 20% missing patches", "[quality][pipeline]")

@@ -1,4 +1,4 @@
-// Robustness (issue #8): determinism, independence of the concurrency tag and of the input
+// Robustness: determinism, independence of the concurrency tag and of the input
 // order, invariance under similarities, cancellation, concurrent runs, and the library's
 // answer to bad input. Fixed seeds everywhere; distance tolerances are fractions of the
 // bounding-box diagonal of the input, as stated next to each.
@@ -24,7 +24,6 @@
 #include <cmath>
 #include <functional>
 #include <limits>
-#include <numeric>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -237,6 +236,15 @@ int invalid_input_code(const Points& points, Skeleton* out = nullptr)
 
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
+// the points in a random order (Fisher-Yates with CGAL::Random, fixed seed)
+Points permuted(const Points& points, unsigned int seed)
+{
+  CGAL::Random rng(seed);
+  Points out;
+  for(std::size_t i : Ground_truth::internal::random_order(points.size(), rng)) out.push_back(points[i]);
+  return out;
+}
+
 } // namespace
 
 // ---- determinism, concurrency tag, input order ----------------------------------------------
@@ -274,12 +282,7 @@ TEST_CASE("A permutation of the input gives the same topology and a skeleton wit
 {
   for(const Points& points : {y_points(), human_points()})
   {
-    std::vector<std::size_t> order(points.size());
-    std::iota(order.begin(), order.end(), std::size_t(0));
-    CGAL::Random rng(2024);
-    for(std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[std::size_t(rng.get_int(0, int(i)))]);
-    Points shuffled;
-    for(std::size_t i : order) shuffled.push_back(points[i]);
+    const Points shuffled = permuted(points, 2024);
 
     const Skeleton a = skeletonize(points), b = skeletonize(shuffled);
     check_valid(b, shuffled);
@@ -453,7 +456,7 @@ TEST_CASE("Two skeletonizations in two threads at once equal the runs one after 
 
 // ---- paper mode -----------------------------------------------------------------------------
 
-// Regression test of library bug 1 (issue #8, fixed): with Relevant_point_rule::Paper_nearest no
+// Regression test of library bug 1 (fixed): with Relevant_point_rule::Paper_nearest no
 // feature point is "on ray", and compute_relevant_points() built internal::Neighbor_search on the
 // empty vector of on-ray points: a null reference (&points[0], reported by UBSan) and
 // CGAL_assertion(!pts.empty()) of Kd_tree::build() failing in a Debug build. It now builds no
@@ -509,12 +512,7 @@ TEST_CASE("Half the points duplicated: the same skeleton, duplicates with their 
   Points doubled = clean;
   for(std::size_t i = 0; i < clean.size(); i += 2) doubled.push_back(clean[i]);
   // and shuffled among the others, deterministically
-  CGAL::Random rng(99);
-  std::vector<std::size_t> order(doubled.size());
-  std::iota(order.begin(), order.end(), std::size_t(0));
-  for(std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[std::size_t(rng.get_int(0, int(i)))]);
-  Points mixed;
-  for(std::size_t i : order) mixed.push_back(doubled[i]);
+  const Points mixed = permuted(doubled, 99);
 
   const Skeleton a = skeletonize(clean), b = skeletonize(mixed);
   check_valid(b, mixed);
@@ -604,7 +602,7 @@ TEST_CASE("Coordinates around 1e12 and 1e-12: the right topology or Invalid_inpu
   }
 }
 
-// Regression test of library bug 2 (issue #8, fixed): copy_and_check_input() sizes the grid that
+// Regression test of library bug 2 (fixed): copy_and_check_input() sizes the grid that
 // merges duplicates with 1e-9 x (hi - lo).norm(), which squares the extents: it overflowed to
 // infinity beyond about 1e154 and underflowed to 0 below about 1e-154, and then every point fell
 // in one cell, so that a shape of thousands of distinct points was rejected as "too few distinct

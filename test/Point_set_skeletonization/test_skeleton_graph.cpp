@@ -307,9 +307,11 @@ TEST_CASE("make_skeleton_graph copies the skeletal points without edges", "[grap
 // ---------------------------------------------------------------------------------------
 // Primary graph
 
-TEST_CASE("EMST from the complete graph equals brute-force Prim (s = 300)", "[construction]")
+namespace {
+
+// the primary graph of `p` against brute-force Prim and against Boost's Kruskal
+void check_emst(const std::vector<Vec3>& p)
 {
-  const std::vector<Vec3> p = random_points(300, 1);
   Skeleton_graph g = make_graph(p);
   connect_all(g);
   const std::set<Edge> expected = prim(p);
@@ -322,20 +324,18 @@ TEST_CASE("EMST from the complete graph equals brute-force Prim (s = 300)", "[co
   CHECK(psi::guarded_minimum_spanning_forest(p, always_inside, always_bridge) == emst_oracle::euclidean_minimum_spanning_tree(p));
 }
 
+} // namespace
+
+TEST_CASE("EMST from the complete graph equals brute-force Prim (s = 300)", "[construction]")
+{
+  check_emst(random_points(300, 1));
+}
+
 TEST_CASE("EMST through the Delaunay path equals brute-force Prim (s = 3000)", "[construction]")
 {
   const std::vector<Vec3> p = random_points(3000, 2);
   REQUIRE(p.size() > psi::emst_complete_graph_limit);
-  Skeleton_graph g = make_graph(p);
-  connect_all(g);
-  const std::set<Edge> expected = prim(p);
-  const std::set<Edge> got = edge_set(g);
-  CHECK(got.size() == p.size() - 1);
-  CHECK(got == expected);
-  CHECK(total_length(p, got) == Approx(total_length(p, expected)).epsilon(1e-12));
-  check_simple_and_connected(g);
-  // the library's Kruskal accepts the same edges in the same order as Boost's
-  CHECK(psi::guarded_minimum_spanning_forest(p, always_inside, always_bridge) == emst_oracle::euclidean_minimum_spanning_tree(p));
+  check_emst(p);
 }
 
 TEST_CASE("EMST on degenerate inputs: duplicates, coplanar, collinear, fewer than 4 points", "[construction]")

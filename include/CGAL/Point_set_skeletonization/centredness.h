@@ -222,37 +222,16 @@ inline std::vector<Skeleton_branch> split_into_branches(const std::vector<std::v
   std::set<std::pair<std::size_t, std::size_t> > visited;
   auto key = [](std::size_t a, std::size_t b) { return std::make_pair((std::min)(a, b), (std::max)(a, b)); };
   auto other = [&](std::size_t v, std::size_t from) { return adjacency[v][0] == from ? adjacency[v][1] : adjacency[v][0]; };
-  const std::size_t n = adjacency.size();
-  for(std::size_t v = 0; v < n; ++v)
+  // the branch from `start` through `first`, along vertices of degree 2 up to a vertex of
+  // another degree (an open branch) or back to `start` (a cycle, whose vertices all have degree 2)
+  auto walk = [&](std::size_t start, std::size_t first, bool cyclic)
   {
-    if(adjacency[v].size() == 2 || adjacency[v].empty()) continue;
-    for(std::size_t w : adjacency[v])
-    {
-      if(!visited.insert(key(v, w)).second) continue;
-      Skeleton_branch branch;
-      branch.vertices.push_back(v);
-      std::size_t previous = v, current = w;
-      while(adjacency[current].size() == 2)
-      {
-        branch.vertices.push_back(current);
-        const std::size_t next = other(current, previous);
-        visited.insert(key(current, next));
-        previous = current;
-        current = next;
-      }
-      branch.vertices.push_back(current);
-      branches.push_back(branch);
-    }
-  }
-  for(std::size_t v = 0; v < n; ++v)
-  {
-    if(adjacency[v].size() != 2 || visited.count(key(v, adjacency[v][0]))) continue;
     Skeleton_branch branch;
-    branch.cyclic = true;
-    branch.vertices.push_back(v);
-    std::size_t previous = v, current = adjacency[v][0];
-    visited.insert(key(v, current));
-    while(current != v)
+    branch.cyclic = cyclic;
+    branch.vertices.push_back(start);
+    visited.insert(key(start, first));
+    std::size_t previous = start, current = first;
+    while(current != start && adjacency[current].size() == 2)
     {
       branch.vertices.push_back(current);
       const std::size_t next = other(current, previous);
@@ -260,9 +239,19 @@ inline std::vector<Skeleton_branch> split_into_branches(const std::vector<std::v
       previous = current;
       current = next;
     }
-    branch.vertices.push_back(v);
-    branches.push_back(branch);
+    branch.vertices.push_back(current);
+    return branch;
+  };
+  const std::size_t n = adjacency.size();
+  for(std::size_t v = 0; v < n; ++v)
+  {
+    if(adjacency[v].size() == 2 || adjacency[v].empty()) continue;
+    for(std::size_t w : adjacency[v])
+      if(!visited.count(key(v, w))) branches.push_back(walk(v, w, false));
   }
+  for(std::size_t v = 0; v < n; ++v)
+    if(adjacency[v].size() == 2 && !visited.count(key(v, adjacency[v][0])))
+      branches.push_back(walk(v, adjacency[v][0], true));
   return branches;
 }
 

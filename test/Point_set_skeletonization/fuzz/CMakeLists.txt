@@ -1,4 +1,4 @@
-# libFuzzer target (issue #8), built when PSS_BUILD_FUZZER is ON, with Clang only:
+# libFuzzer target, built when PSS_BUILD_FUZZER is ON, with Clang only:
 #   cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DPSS_BUILD_FUZZER=ON ...
 # scripts/run_fuzzer.sh builds it (-O1 -g, without NDEBUG: CGAL's assertions and preconditions
 # and Eigen's assertions on) and runs it on the seed corpus in corpus/.

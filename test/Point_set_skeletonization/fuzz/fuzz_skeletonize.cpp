@@ -1,4 +1,4 @@
-// libFuzzer target (issue #8): the bytes are a point file, read as skeletonize_point_set reads
+// libFuzzer target: the bytes are a point file, read as skeletonize_point_set reads
 // it (IO::read_point_set() of read_point_set.h: CGAL's Point_set_3 readers after a check of PLY
 // and OFF headers; normals used when the file has them), then the whole pipeline runs and the
 // outputs are written to memory. Invalid_input (Exceptions.h) is an expected answer, and so is

@@ -14,21 +14,33 @@
 
 namespace Ground_truth {
 
+namespace internal {
+
+// the lowest and the highest corner of the bounding box of `points` (not empty)
+template <class Point>
+std::pair<Vec3, Vec3> bounding_box(const std::vector<Point>& points)
+{
+  typedef typename CGAL::Kernel_traits<Point>::Kernel Kernel;
+  Vec3 lo = PSSI::to_vec3(Kernel(), points.front()), hi = lo;
+  for(const Point& p : points)
+  {
+    const Vec3 v = PSSI::to_vec3(Kernel(), p);
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  return std::make_pair(lo, hi);
+}
+
+} // namespace internal
+
 // returns the length of the diagonal of the bounding box of `points`.
 // points: the points
 template <class Point>
 double bounding_box_diagonal(const std::vector<Point>& points)
 {
-  typedef typename CGAL::Kernel_traits<Point>::Kernel Kernel;
   if(points.empty()) return 0;
-  internal::Vec3 lo = PSSI::to_vec3(Kernel(), points.front()), hi = lo;
-  for(const Point& p : points)
-  {
-    const internal::Vec3 v = PSSI::to_vec3(Kernel(), p);
-    lo = lo.cwiseMin(v);
-    hi = hi.cwiseMax(v);
-  }
-  return (hi - lo).norm();
+  const std::pair<internal::Vec3, internal::Vec3> box = internal::bounding_box(points);
+  return (box.second - box.first).norm();
 }
 
 namespace internal {
@@ -247,14 +259,9 @@ Sample<GT> add_outliers(const Sample<GT>& sample, double fraction, unsigned int 
   CGAL_precondition(fraction >= 0);
   Sample<GT> out = sample;
   if(sample.points.empty()) return out;
-  const GT traits;
-  internal::Vec3 lo = PSSI::to_vec3(traits, sample.points.front()), hi = lo;
-  for(const auto& p : sample.points)
-  {
-    const internal::Vec3 v = PSSI::to_vec3(traits, p);
-    lo = lo.cwiseMin(v);
-    hi = hi.cwiseMax(v);
-  }
+  const std::pair<internal::Vec3, internal::Vec3> box = internal::bounding_box(sample.points);
+  const internal::Vec3& lo = box.first;
+  const internal::Vec3& hi = box.second;
   CGAL::Random rng(seed);
   const std::size_t count = std::size_t(std::llround(fraction * double(sample.points.size())));
   for(std::size_t i = 0; i < count; ++i)
@@ -280,13 +287,9 @@ Sample<GT> uneven_density(const Sample<GT>& sample, double fraction = 0.75, unsi
   const GT traits;
   const std::size_t n = sample.points.size();
   if(n == 0) return sample;
-  internal::Vec3 lo = PSSI::to_vec3(traits, sample.points.front()), hi = lo;
-  for(const auto& p : sample.points)
-  {
-    const internal::Vec3 v = PSSI::to_vec3(traits, p);
-    lo = lo.cwiseMin(v);
-    hi = hi.cwiseMax(v);
-  }
+  const std::pair<internal::Vec3, internal::Vec3> box = internal::bounding_box(sample.points);
+  const internal::Vec3& lo = box.first;
+  const internal::Vec3& hi = box.second;
   int axis = 0;
   for(int k = 1; k < 3; ++k) if(hi[k] - lo[k] > hi[axis] - lo[axis]) axis = k;
   const double middle = 0.5 * (lo[axis] + hi[axis]);

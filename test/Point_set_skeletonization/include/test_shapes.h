@@ -41,18 +41,21 @@ inline Sample sphere(std::size_t n, double r = 1, V c = V::Zero())
   return s;
 }
 
+// a uniform point of the lateral surface of the cylinder of radius r along z, z in [0, length]
+inline void add_lateral_point(Sample& s, double r, double length, CGAL::Random& rng)
+{
+  const double t = rng.get_double(0, 2 * pi), z = rng.get_double(0, length);
+  V nrm(std::cos(t), std::sin(t), 0);
+  s.points.push_back(V(r * nrm[0], r * nrm[1], z));
+  s.normals.push_back(nrm);
+}
+
 // Open cylinder (lateral surface only) along z, radius r, z in [0, length].
 inline Sample open_cylinder(std::size_t n, double r, double length, unsigned seed = 1)
 {
   CGAL::Random rng(seed);
   Sample s;
-  for(std::size_t i = 0; i < n; ++i)
-  {
-    const double t = rng.get_double(0, 2 * pi), z = rng.get_double(0, length);
-    V nrm(std::cos(t), std::sin(t), 0);
-    s.points.push_back(V(r * nrm[0], r * nrm[1], z));
-    s.normals.push_back(nrm);
-  }
+  for(std::size_t i = 0; i < n; ++i) add_lateral_point(s, r, length, rng);
   return s;
 }
 
@@ -66,12 +69,7 @@ inline Sample capped_cylinder(std::size_t n, double r, double length, unsigned s
   {
     const double u = rng.get_double(0, lateral + 2 * cap);
     if(u < lateral)
-    {
-      const double t = rng.get_double(0, 2 * pi), z = rng.get_double(0, length);
-      V nrm(std::cos(t), std::sin(t), 0);
-      s.points.push_back(V(r * nrm[0], r * nrm[1], z));
-      s.normals.push_back(nrm);
-    }
+      add_lateral_point(s, r, length, rng);
     else
     {
       const double rr = r * std::sqrt(rng.get_double(0, 1)), t = rng.get_double(0, 2 * pi);
