@@ -236,12 +236,18 @@ int invalid_input_code(const Points& points, Skeleton* out = nullptr)
 
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-// the points in a random order (Fisher-Yates with CGAL::Random, fixed seed)
-Points permuted(const Points& points, unsigned int seed)
+// a random order of 0..n-1 (Fisher-Yates with CGAL::Random, fixed seed)
+std::vector<std::size_t> random_order(std::size_t n, unsigned int seed)
 {
   CGAL::Random rng(seed);
+  return Ground_truth::internal::random_order(n, rng);
+}
+
+// point j of the result is points[order[j]]
+Points permuted(const Points& points, const std::vector<std::size_t>& order)
+{
   Points out;
-  for(std::size_t i : Ground_truth::internal::random_order(points.size(), rng)) out.push_back(points[i]);
+  for(std::size_t i : order) out.push_back(points[i]);
   return out;
 }
 
@@ -282,7 +288,8 @@ TEST_CASE("A permutation of the input gives the same topology and a skeleton wit
 {
   for(const Points& points : {y_points(), human_points()})
   {
-    const Points shuffled = permuted(points, 2024);
+    const std::vector<std::size_t> order = random_order(points.size(), 2024);
+    const Points shuffled = permuted(points, order);
 
     const Skeleton a = skeletonize(points), b = skeletonize(shuffled);
     check_valid(b, shuffled);
@@ -512,7 +519,8 @@ TEST_CASE("Half the points duplicated: the same skeleton, duplicates with their 
   Points doubled = clean;
   for(std::size_t i = 0; i < clean.size(); i += 2) doubled.push_back(clean[i]);
   // and shuffled among the others, deterministically
-  const Points mixed = permuted(doubled, 99);
+  const std::vector<std::size_t> order = random_order(doubled.size(), 99);
+  const Points mixed = permuted(doubled, order);
 
   const Skeleton a = skeletonize(clean), b = skeletonize(mixed);
   check_valid(b, mixed);
