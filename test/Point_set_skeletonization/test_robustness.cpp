@@ -1,4 +1,4 @@
-// Robustness (issue #8): determinism, independence of the concurrency tag and of the input
+// Robustness: determinism, independence of the concurrency tag and of the input
 // order, invariance under similarities, cancellation, concurrent runs, and the library's
 // answer to bad input. Fixed seeds everywhere; distance tolerances are fractions of the
 // bounding-box diagonal of the input, as stated next to each.
@@ -7,12 +7,14 @@
 #include <CGAL/Hybrid_feature_point_skeletonization.h>
 #include <CGAL/extract_hybrid_feature_point_skeleton.h>
 #include <CGAL/Point_set_skeletonization/IO/write_skeleton.h>
-#include <CGAL/Point_set_skeletonization/ground_truth_shapes.h>
 #include <CGAL/Random.h>
 #include <CGAL/property_map.h>
 
 #include <catch2/catch.hpp>
 
+#include "ground_truth_measures.h"
+#include "ground_truth_perturbations.h"
+#include "ground_truth_shapes.h"
 #include "test_shapes.h"
 #include "test_support.h"
 
@@ -22,14 +24,12 @@
 #include <cmath>
 #include <functional>
 #include <limits>
-#include <numeric>
 #include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
 
 namespace PSS = CGAL::Point_set_skeletonization;
-namespace Ground_truth = CGAL::Point_set_skeletonization::Ground_truth;
 typedef CGAL::Epick K;
 typedef K::Point_3 Point;
 typedef K::Vector_3 Vector;
@@ -236,6 +236,21 @@ int invalid_input_code(const Points& points, Skeleton* out = nullptr)
 
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
+// a random order of 0..n-1 (Fisher-Yates with CGAL::Random, fixed seed)
+std::vector<std::size_t> random_order(std::size_t n, unsigned int seed)
+{
+  CGAL::Random rng(seed);
+  return Ground_truth::internal::random_order(n, rng);
+}
+
+// point j of the result is points[order[j]]
+Points permuted(const Points& points, const std::vector<std::size_t>& order)
+{
+  Points out;
+  for(std::size_t i : order) out.push_back(points[i]);
+  return out;
+}
+
 } // namespace
 
 // ---- determinism, concurrency tag, input order ----------------------------------------------
@@ -273,12 +288,8 @@ TEST_CASE("A permutation of the input gives the same topology and a skeleton wit
 {
   for(const Points& points : {y_points(), human_points()})
   {
-    std::vector<std::size_t> order(points.size());
-    std::iota(order.begin(), order.end(), std::size_t(0));
-    CGAL::Random rng(2024);
-    for(std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[std::size_t(rng.get_int(0, int(i)))]);
-    Points shuffled;
-    for(std::size_t i : order) shuffled.push_back(points[i]);
+    const std::vector<std::size_t> order = random_order(points.size(), 2024);
+    const Points shuffled = permuted(points, order);
 
     const Skeleton a = skeletonize(points), b = skeletonize(shuffled);
     check_valid(b, shuffled);
@@ -452,7 +463,7 @@ TEST_CASE("Two skeletonizations in two threads at once equal the runs one after 
 
 // ---- paper mode -----------------------------------------------------------------------------
 
-// Regression test of library bug 1 (issue #8, fixed): with Relevant_point_rule::Paper_nearest no
+// Regression test of library bug 1 (fixed): with Relevant_point_rule::Paper_nearest no
 // feature point is "on ray", and compute_relevant_points() built internal::Neighbor_search on the
 // empty vector of on-ray points: a null reference (&points[0], reported by UBSan) and
 // CGAL_assertion(!pts.empty()) of Kd_tree::build() failing in a Debug build. It now builds no
@@ -508,12 +519,8 @@ TEST_CASE("Half the points duplicated: the same skeleton, duplicates with their 
   Points doubled = clean;
   for(std::size_t i = 0; i < clean.size(); i += 2) doubled.push_back(clean[i]);
   // and shuffled among the others, deterministically
-  CGAL::Random rng(99);
-  std::vector<std::size_t> order(doubled.size());
-  std::iota(order.begin(), order.end(), std::size_t(0));
-  for(std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[std::size_t(rng.get_int(0, int(i)))]);
-  Points mixed;
-  for(std::size_t i : order) mixed.push_back(doubled[i]);
+  const std::vector<std::size_t> order = random_order(doubled.size(), 99);
+  const Points mixed = permuted(doubled, order);
 
   const Skeleton a = skeletonize(clean), b = skeletonize(mixed);
   check_valid(b, mixed);
@@ -603,7 +610,7 @@ TEST_CASE("Coordinates around 1e12 and 1e-12: the right topology or Invalid_inpu
   }
 }
 
-// Regression test of library bug 2 (issue #8, fixed): copy_and_check_input() sizes the grid that
+// Regression test of library bug 2 (fixed): copy_and_check_input() sizes the grid that
 // merges duplicates with 1e-9 x (hi - lo).norm(), which squares the extents: it overflowed to
 // infinity beyond about 1e154 and underflowed to 0 below about 1e-154, and then every point fell
 // in one cell, so that a shape of thousands of distinct points was rejected as "too few distinct

@@ -1,7 +1,12 @@
-// Synthetic shapes with known skeletons for the tests: point samples uniform by area,
-// with analytic outward normals where the test needs them.
+// Analytic surfaces sampled directly, with their outward normals, for the tests of single
+// stages: a Fibonacci sphere, open and capped cylinders, a box, an elliptic cylinder, a true
+// torus, and quick unions of capsules (each capsule gets points in proportion to its area).
+// The shapes with exact centre curves, for measuring whole skeletons, are the tube unions of
+// ground_truth_shapes.h, whose geometric helpers these samplers share.
 #ifndef PSS_TEST_SHAPES_H
 #define PSS_TEST_SHAPES_H
+
+#include "ground_truth_shapes.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Random.h>
@@ -14,15 +19,11 @@
 namespace test_shapes {
 
 typedef Eigen::Vector3d V;
-const double pi = 3.14159265358979323846;
+using Ground_truth::internal::pi;
+using Ground_truth::internal::unit_orthogonal;
+using Ground_truth::internal::distance_to_segment;
 
 struct Sample { std::vector<V> points, normals; };
-
-inline V unit_orthogonal(const V& d)
-{
-  V a = std::abs(d[0]) < 0.9 ? V(1, 0, 0) : V(0, 1, 0);
-  return d.cross(a).normalized();
-}
 
 // Fibonacci sphere of radius r about c.
 inline Sample sphere(std::size_t n, double r = 1, V c = V::Zero())
@@ -40,18 +41,21 @@ inline Sample sphere(std::size_t n, double r = 1, V c = V::Zero())
   return s;
 }
 
+// a uniform point of the lateral surface of the cylinder of radius r along z, z in [0, length]
+inline void add_lateral_point(Sample& s, double r, double length, CGAL::Random& rng)
+{
+  const double t = rng.get_double(0, 2 * pi), z = rng.get_double(0, length);
+  V nrm(std::cos(t), std::sin(t), 0);
+  s.points.push_back(V(r * nrm[0], r * nrm[1], z));
+  s.normals.push_back(nrm);
+}
+
 // Open cylinder (lateral surface only) along z, radius r, z in [0, length].
 inline Sample open_cylinder(std::size_t n, double r, double length, unsigned seed = 1)
 {
   CGAL::Random rng(seed);
   Sample s;
-  for(std::size_t i = 0; i < n; ++i)
-  {
-    const double t = rng.get_double(0, 2 * pi), z = rng.get_double(0, length);
-    V nrm(std::cos(t), std::sin(t), 0);
-    s.points.push_back(V(r * nrm[0], r * nrm[1], z));
-    s.normals.push_back(nrm);
-  }
+  for(std::size_t i = 0; i < n; ++i) add_lateral_point(s, r, length, rng);
   return s;
 }
 
@@ -65,12 +69,7 @@ inline Sample capped_cylinder(std::size_t n, double r, double length, unsigned s
   {
     const double u = rng.get_double(0, lateral + 2 * cap);
     if(u < lateral)
-    {
-      const double t = rng.get_double(0, 2 * pi), z = rng.get_double(0, length);
-      V nrm(std::cos(t), std::sin(t), 0);
-      s.points.push_back(V(r * nrm[0], r * nrm[1], z));
-      s.normals.push_back(nrm);
-    }
+      add_lateral_point(s, r, length, rng);
     else
     {
       const double rr = r * std::sqrt(rng.get_double(0, 1)), t = rng.get_double(0, 2 * pi);
@@ -141,13 +140,6 @@ inline Sample torus(std::size_t n, double R, double r, unsigned seed = 4)
 }
 
 struct Capsule { V a, b; double r; };
-
-inline double distance_to_segment(const V& p, const V& a, const V& b)
-{
-  const V d = b - a;
-  const double t = (std::max)(0., (std::min)(1., (p - a).dot(d) / d.squaredNorm()));
-  return (p - (a + t * d)).norm();
-}
 
 // The surface of a union of capsules, uniform by area: each capsule is sampled in
 // proportion to its area and samples inside another capsule are dropped.
