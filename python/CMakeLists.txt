@@ -10,7 +10,9 @@ if(NOT Python3_FOUND OR NOT pybind11_FOUND)
 endif()
 message(STATUS "Point_set_skeletonization: Python module for ${Python3_EXECUTABLE} (${Python3_VERSION})")
 
-pybind11_add_module(point_set_skeletonization point_set_skeletonization.cpp)
+# NO_EXTRAS: no link-time optimisation, which gains nothing on one translation unit and makes
+# the link take minutes.
+pybind11_add_module(point_set_skeletonization NO_EXTRAS point_set_skeletonization.cpp)
 target_link_libraries(point_set_skeletonization PRIVATE Point_set_skeletonization)
 
 # Installed into the interpreter's site directory under the install prefix when it has one

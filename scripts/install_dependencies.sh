@@ -3,7 +3,7 @@
 set -euo pipefail
 packages=(cmake g++ make libcgal-dev libeigen3-dev libspectra-dev catch2 libboost-graph-dev
           libboost-program-options-dev libtbb-dev libgmp-dev libmpfr-dev librsvg2-bin doxygen
-          clang libclang-rt-14-dev)
+          clang libclang-rt-14-dev pybind11-dev python3-dev python3-numpy python3-pytest)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
