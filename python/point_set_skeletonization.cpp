@@ -235,7 +235,11 @@ Parameters parameters_from(const py::dict& kwargs)
     {
       setting->set(p, item.second);
     }
-    catch(const CGAL::Precondition_exception&)  // the setters' checks of builds without NDEBUG
+    catch(const std::invalid_argument& e)  // the setters' checks
+    {
+      throw py::value_error(name + ": " + e.what());
+    }
+    catch(const CGAL::Precondition_exception&)  // CGAL's preconditions of builds without NDEBUG
     {
       throw py::value_error(name + ": value out of range: " + std::string(py::repr(item.second)));
     }
@@ -273,7 +277,11 @@ Double_array coordinates(const char* name, py::handle object)
                          std::string(py::str(raw.dtype())));
   if(raw.ndim() != 2 || raw.shape(1) != 3)
     throw py::value_error(std::string(name) + ": expected an array of shape (n, 3), got shape " + shape_of(raw));
-  return Double_array::ensure(raw);
+  Double_array converted = Double_array::ensure(raw);
+  if(!converted)
+    throw py::type_error(std::string(name) + ": cannot convert dtype " + std::string(py::str(raw.dtype())) +
+                         " to float64");
+  return converted;
 }
 
 Point_set point_set_from(const Double_array& points, const Double_array* normals)
@@ -528,7 +536,7 @@ PYBIND11_MODULE(point_set_skeletonization, m)
     }
     catch(const PSS::Invalid_input& e) { PyErr_SetString(invalid_input.ptr(), e.what()); }
     catch(const Cancelled_error& e) { PyErr_SetString(cancelled.ptr(), e.what()); }
-    catch(const std::invalid_argument& e) { PyErr_SetString(PyExc_ValueError, e.what()); }  // the setters' checks
+    catch(const std::invalid_argument& e) { PyErr_SetString(PyExc_ValueError, e.what()); }
   });
 
   py::class_<Result>(m, "Skeleton", "The curve skeleton returned by skeletonize().")

@@ -116,7 +116,7 @@ def plot(points, skeleton):
         print("matplotlib is not installed: no plot", file=sys.stderr)
         return
     axes = plt.figure().add_subplot(projection="3d")
-    axes.scatter(*points[::max(1, len(points) // 20000)].T, s=0.5, c="0.6")
+    axes.scatter(*points[::max(1, len(points) // 20000)].T, s=0.5, c="0.6", alpha=0.3)
     for a, b in skeleton.edges:
         axes.plot(*skeleton.vertices[[a, b]].T, c="crimson")
     axes.set_box_aspect(np.ptp(points, axis=0))
@@ -145,11 +145,12 @@ def main():
     def progress(fraction):
         print(f"\r{100 * fraction:5.1f}%", end="", file=sys.stderr, flush=True)
 
+    terminal = sys.stderr.isatty()  # a progress line on terminals only
     try:
-        skeleton = pss.skeletonize(points, normals, callback=progress if sys.stderr.isatty() else None, **settings)
+        skeleton = pss.skeletonize(points, normals, callback=progress if terminal else None, **settings)
     except (ValueError, TypeError) as e:
-        sys.exit(f"\nerror: {e}")
-    if sys.stderr.isatty():
+        sys.exit(("\n" if terminal else "") + f"error: {e}")
+    if terminal:
         print(file=sys.stderr)
     for warning in skeleton.statistics["warnings"]:
         print(f"warning: {warning}", file=sys.stderr)

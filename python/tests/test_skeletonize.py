@@ -118,9 +118,10 @@ def test_same_skeleton_as_the_program_with_input_normals(tmp_path, torus_with_no
 @needs_program
 def test_same_skeleton_as_the_program_with_settings(tmp_path, tripod):
     result = pss.skeletonize(tripod, paper_mode=True, number_of_neighbors=10, pruning_threshold=0.05,
-                             surface_fallback=True)
+                             surface_fallback=True, centroid_rule="Midpoint", random_seed=3)
     program = run_program(tmp_path, os.path.join(DATA, "tripod.xyz"), "--paper-mode", "--number-of-neighbors", "10",
-                          "--pruning-threshold", "0.05", "--surface-fallback", "true")
+                          "--pruning-threshold", "0.05", "--surface-fallback", "true", "--centroid-rule", "midpoint",
+                          "--random-seed", "3")
     assert_same_as_program(result, program, tripod)
     assert not np.array_equal(result.correspondence, pss.skeletonize(tripod).correspondence)  # the settings took effect
 
@@ -314,46 +315,34 @@ def test_an_exception_of_the_callback_stops_the_run(tripod, parallel):
 # --- threads ----------------------------------------------------------------------------
 
 def test_two_threads_at_once(tripod, tripod_skeleton, torus_with_normals):
+    # Two skeletonizations run in two threads while this one keeps running Python code: with
+    # the GIL held during a computation, this thread would stop for all of it.
     torus = pss.skeletonize(*torus_with_normals)
-    barrier, results, spans = threading.Barrier(2), {}, {}
+    barrier, results, spans = threading.Barrier(3), {}, {}
 
-    def work(name, args):
+    def work(name, *args, **kwargs):
         barrier.wait()
         start = time.perf_counter()
-        results[name] = pss.skeletonize(*args)
+        results[name] = pss.skeletonize(*args, **kwargs)
         spans[name] = (start, time.perf_counter())
 
-    threads = [threading.Thread(target=work, args=("tripod", (tripod,))),
-               threading.Thread(target=work, args=("torus", torus_with_normals))]
+    threads = [threading.Thread(target=work, args=("tripod", tripod), kwargs={"parallel": False}),
+               threading.Thread(target=work, args=("torus", *torus_with_normals))]
     for t in threads:
         t.start()
+    barrier.wait()
+    ticks = []
+    while any(t.is_alive() for t in threads):
+        ticks.append(time.perf_counter())
+        time.sleep(0.001)
     for t in threads:
         t.join()
     assert_same_skeleton(results["tripod"], tripod_skeleton)
     assert_same_skeleton(results["torus"], torus)
-    assert max(s[0] for s in spans.values()) < min(s[1] for s in spans.values())  # they overlapped
-
-
-def test_the_gil_is_released(tripod):
-    # While a thread computes, this one keeps running Python code: with the GIL held, it would
-    # stop for the whole computation.
-    span = []
-
-    def work():
-        start = time.perf_counter()
-        pss.skeletonize(tripod, parallel=False)
-        span.extend([start, time.perf_counter()])
-
-    worker = threading.Thread(target=work)
-    worker.start()
-    ticks = []
-    while worker.is_alive():
-        ticks.append(time.perf_counter())
-        time.sleep(0.001)
-    worker.join()
-    start, end = span
+    start, end = min(s[0] for s in spans.values()), max(s[1] for s in spans.values())
     inside = [start] + [t for t in ticks if start < t < end] + [end]
     assert max(np.diff(inside)) < 0.5 * (end - start), (end - start, max(np.diff(inside)))
+    assert max(s[0] for s in spans.values()) < min(s[1] for s in spans.values())  # the two overlapped
 
 
 # --- the example ------------------------------------------------------------------------
