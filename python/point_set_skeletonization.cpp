@@ -309,8 +309,9 @@ Point_set point_set_from(const Double_array& points, const Double_array* normals
 // that runs the skeletonization, and CGAL's parallel normal estimation from a thread of its
 // own (a polling thread): every call takes the GIL, and calls are serialised. The Python
 // callback runs at most once per 0.1% of progress (the sequential normal estimation reports
-// every point). Its exceptions cannot cross the library: they cancel the run and are raised
-// again once it has returned.
+// every point). Once it has said stop it is not called again, and every later call says stop
+// (CGAL ignores the answer to the last call of its polling thread). Its exceptions cannot
+// cross the library: they stop the run too and are raised again once the run has returned.
 class Progress
 {
 public:
