@@ -7,7 +7,7 @@
 // Author(s) : Point_set_skeletonization developers
 
 // Unit tests of the two clustering stages of Section 5: tensor spectral clustering (5.1)
-// and region growing (5.2). ALGORITHM.md, sections 5 and 6.
+// and region growing (5.2).
 
 #include <CGAL/Point_set_skeletonization/internal/tensor_spectral_clustering.h>
 #include <CGAL/Point_set_skeletonization/internal/region_growing_clustering.h>

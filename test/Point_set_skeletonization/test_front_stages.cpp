@@ -1,5 +1,5 @@
-// Tests of Section 4 of the paper (ALGORITHM.md sections 2-4): frame and distance field,
-// curvature, normals and their optimisation, relevant facets and points, centroids.
+// Tests of Section 4 of the paper (frame and distance field, curvature, normals and their
+// optimisation, relevant facets and points, centroids) and of the input stage.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Simple_cartesian.h>

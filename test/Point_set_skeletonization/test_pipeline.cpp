@@ -1,4 +1,4 @@
-// End-to-end tests (ALGORITHM.md sections 5-8, 10): from sampled points to the skeleton,
+// End-to-end tests: from sampled points to the skeleton,
 // on shapes whose answer is known and on real models.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
