@@ -8,6 +8,8 @@
 #include <CGAL/Hybrid_feature_point_skeletonization.h>
 #include <CGAL/Point_set_skeletonization/IO/read_point_set.h>
 #include <CGAL/Point_set_skeletonization/IO/write_skeleton.h>
+#include <CGAL/Point_set_skeletonization/version.h>
+#include <CGAL/version_macros.h>
 
 #include <boost/program_options.hpp>
 
@@ -41,11 +43,13 @@ namespace {
 struct Usage_error : std::runtime_error { using std::runtime_error::runtime_error; };
 
 // One command-line option per setting: its name, its help (with the paper's symbol), its
-// default (read from Parameters) and how a value given as text is applied.
+// default (read from Parameters) and how a value given as text is applied. The setters of
+// Parameters check the ranges (PSS::Invalid_parameter); the program only parses the text.
 struct Setting
 {
   std::string name, help, default_value;
   std::function<void(PSS::Parameters&, const std::string&)> apply;
+  bool advanced = false;  // listed under "Advanced settings" in --help
 };
 
 template <class T> T parse_number(const std::string& name, const std::string& text)
@@ -157,12 +161,16 @@ std::vector<Setting> settings()
          [](PSS::Parameters& p, double v) { p.max_chord_angle(v); });
   number("object-link-factor", "links between points of one object are shorter than this x their spacing",
        d.object_link_factor(), [](PSS::Parameters& p, double v) { p.object_link_factor(v); });
+  const std::size_t first_advanced = s.size();
   count("orientation-step", "n > 1: from 10 000 points on, CGAL's MST orients every n-th point, propagation the rest",
         d.orientation_step(), [](PSS::Parameters& p, std::size_t v) { p.orientation_step(v); });
   count("max-orientation-points", "points oriented by CGAL's MST; beyond, a spread subset and propagation",
         d.max_orientation_points(), [](PSS::Parameters& p, std::size_t v) { p.max_orientation_points(v); });
   count("max-relevant-point-visits", "points visited at most by one nearest-first search", d.max_relevant_point_visits(),
         [](PSS::Parameters& p, std::size_t v) { p.max_relevant_point_visits(v); });
+  count("max-spectral-points", "m_max: centroids clustered at most (farthest-point subsample beyond)", d.max_spectral_points(),
+        [](PSS::Parameters& p, std::size_t v) { p.max_spectral_points(v); });
+  for(std::size_t i = first_advanced; i < s.size(); ++i) s[i].advanced = true;
   choice("tensor-reading", "decomposition of the affinity tensor, Sec. 5.1",
          std::map<std::string, PSS::Tensor_reading>{{"slices", PSS::Tensor_reading::Slices}, {"mode1-unfolding", PSS::Tensor_reading::Mode1_unfolding}},
          d.tensor_reading(), [](PSS::Parameters& p, PSS::Tensor_reading v) { p.tensor_reading(v); });
@@ -173,8 +181,6 @@ std::vector<Setting> settings()
          [](PSS::Parameters& p, double v) { p.distance_sigma_ratio(v); });
   count("min-clusters", "K_min: fewest spectral clusters", d.min_clusters(), [](PSS::Parameters& p, std::size_t v) { p.min_clusters(v); });
   count("max-clusters", "K_max: most spectral clusters", d.max_clusters(), [](PSS::Parameters& p, std::size_t v) { p.max_clusters(v); });
-  count("max-spectral-points", "m_max: centroids clustered at most (farthest-point subsample beyond)", d.max_spectral_points(),
-        [](PSS::Parameters& p, std::size_t v) { p.max_spectral_points(v); });
   count("kmeans-restarts", "k-means++ restarts", d.kmeans_restarts(), [](PSS::Parameters& p, std::size_t v) { p.kmeans_restarts(v); });
   count("random-seed", "seed of every random choice", d.random_seed(), [](PSS::Parameters& p, std::size_t v) { p.random_seed(static_cast<unsigned int>(v)); });
   choice("region-seed-rule", "start of region growing, Sec. 5.2",
@@ -198,15 +204,10 @@ std::vector<Setting> settings()
   number("loop-distance-factor", "Sec. 6.4: join endpoints closer than this x the local mean edge length", d.loop_distance_factor(),
          [](PSS::Parameters& p, double v) { p.loop_distance_factor(v); });
   s.push_back({"expected-genus", "genus of the shape if known, -1 if unknown (Sec. 6.4)", std::to_string(d.expected_genus()),
-               [](PSS::Parameters& p, const std::string& t)
-               {
-                 const int g = parse_number<int>("expected-genus", t);
-                 if(g < -1) throw Usage_error("--expected-genus: must be -1 or more");
-                 p.expected_genus(g);
-               }});
+               [](PSS::Parameters& p, const std::string& t) { p.expected_genus(parse_number<int>("expected-genus", t)); }});
   count("smoothing-passes", "passes of the smoothing of Eq. (5)", d.smoothing_passes(), [](PSS::Parameters& p, std::size_t v) { p.smoothing_passes(v); });
   count("min-points", "inputs with fewer points are rejected (at least 20)", d.min_points(),
-        [](PSS::Parameters& p, std::size_t v) { if(v < 20) throw Usage_error("--min-points: at least 20"); p.min_points(v); });
+        [](PSS::Parameters& p, std::size_t v) { p.min_points(v); });
   return s;
 }
 
@@ -284,6 +285,7 @@ int main(int argc, char** argv)
                                   "Without input, runs on the bundled sample.\n\nOptions");
   general.add_options()
     ("help,h", "print this help")
+    ("version", "print the versions of the package and of CGAL")
     ("input", po::value<std::string>(), "input point cloud")
     ("output,o", po::value<std::string>()->default_value("skeleton.ply"), "skeleton as PLY: vertices x y z radius, edges vertex1 vertex2")
     ("polylines", po::value<std::string>(), "skeleton as CGAL polylines (.polylines.txt)")
@@ -295,10 +297,11 @@ int main(int argc, char** argv)
     ("ignore-normals", "estimate the normals even when the file has some")
     ("paper-mode", "select every literal rule of the paper (explicit settings still apply)");
   po::options_description algorithm("Algorithm settings (default in parentheses)");
+  po::options_description advanced("Advanced settings: caps on the work and memory of single stages");
   for(const Setting& s : all_settings)
-    algorithm.add_options()(s.name.c_str(), po::value<std::string>()->default_value(s.default_value), s.help.c_str());
+    (s.advanced ? advanced : algorithm).add_options()(s.name.c_str(), po::value<std::string>()->default_value(s.default_value), s.help.c_str());
   po::options_description all;
-  all.add(general).add(algorithm);
+  all.add(general).add(algorithm).add(advanced);
   po::positional_options_description positional;
   positional.add("input", 1);
 
@@ -309,9 +312,19 @@ int main(int argc, char** argv)
     po::store(po::command_line_parser(argc, argv).options(all).positional(positional).run(), vm);
     po::notify(vm);
     if(vm.count("help")) { std::cout << all << std::endl; return EXIT_SUCCESS; }
+    if(vm.count("version"))
+    {
+      std::cout << "skeletonize_point_set " << POINT_SET_SKELETONIZATION_VERSION_STRING << " (Point_set_skeletonization), built with CGAL "
+                << CGAL_VERSION_MAJOR << "." << CGAL_VERSION_MINOR << std::endl;
+      return EXIT_SUCCESS;
+    }
     if(vm.count("paper-mode")) options = PSS::Parameters::paper_mode();
     for(const Setting& s : all_settings)
-      if(!vm[s.name].defaulted()) s.apply(options, vm[s.name].as<std::string>());
+    {
+      if(vm[s.name].defaulted()) continue;
+      try { s.apply(options, vm[s.name].as<std::string>()); }
+      catch(const PSS::Invalid_parameter& e) { throw Usage_error("--" + s.name + ": " + e.what()); }
+    }
   }
   catch(const std::exception& e)
   {

@@ -31,8 +31,8 @@ file(WRITE "${WORK_DIR}/nonfinite.ply" "${nonfinite}")
 function(expect_failure name regex)
   execute_process(COMMAND "${PROGRAM}" ${ARGN} -o "${WORK_DIR}/${name}_skeleton.ply"
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 120)
-  if(rc EQUAL 0)
-    message(FATAL_ERROR "${name}: exit code 0 (expected a failure)\n${out}${err}")
+  if(NOT rc STREQUAL "1")  # 1 is the program's failure; a crash gives a signal name
+    message(FATAL_ERROR "${name}: exit code ${rc} (expected 1)\n${out}${err}")
   endif()
   if(NOT err MATCHES "${regex}")
     message(FATAL_ERROR "${name}: message does not match '${regex}':\n${err}")
@@ -53,8 +53,16 @@ expect_failure(flat "coplanar" "${WORK_DIR}/flat.xyz")
 expect_failure(nonfinite "non-finite|cannot read" "${WORK_DIR}/nonfinite.ply")
 expect_failure(unknown_option "unrecognised|unrecognized|unknown" "--no-such-option" "${SAMPLE}")
 expect_failure(bad_value "not a number" "--pruning-threshold" "abc" "${SAMPLE}")
+# settings outside their range: refused by Parameters before any work, with the range
+expect_failure(bad_neighbors "--number-of-neighbors: invalid setting number_of_neighbors = 0: allowed at least 3"
+               "--number-of-neighbors" "0" "${SAMPLE}")
+expect_failure(bad_pruning "pruning_threshold = 1.5: allowed \\[0, 1\\)" "--pruning-threshold" "1.5" "${SAMPLE}")
+expect_failure(bad_density "density_threshold = -1: allowed finite, positive" "--density-threshold" "-1" "${SAMPLE}")
+expect_failure(bad_genus "expected_genus = -2" "--expected-genus" "-2" "${SAMPLE}")
+expect_failure(bad_min_points "min_points = 5" "--min-points" "5" "${SAMPLE}")
+expect_failure(bad_advanced "max_orientation_points = 10: allowed at least 1000" "--max-orientation-points" "10" "${SAMPLE}")
 
-# Issue #8 (robustness): formats, properties, tiny and degenerate clouds, extreme coordinates
+# Robustness: formats, properties, tiny and degenerate clouds, extreme coordinates
 # and input normals of zero length.
 file(READ "${SAMPLE}" sample_text)
 file(WRITE "${WORK_DIR}/unknown_extension.abc" "${sample_text}")

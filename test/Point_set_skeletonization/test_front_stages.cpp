@@ -15,9 +15,11 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <numeric>
 #include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -144,6 +146,73 @@ TEST_CASE("Parameters default to the paper's Table 1", "[parameters]")
   CHECK(paper.number_of_neighbors() == 8);
   CHECK(p.surface_fallback());
   CHECK_FALSE(paper.surface_fallback());
+}
+
+TEST_CASE("Every setting refuses a value outside its range, in every build type", "[parameters]")
+{
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  typedef std::function<void(PSS::Parameters&)> Set;
+  // each setting with values outside its documented range
+  const std::vector<std::pair<std::string, std::vector<Set> > > bad = {
+    {"number_of_neighbors", {[](PSS::Parameters& p) { p.number_of_neighbors(0); }, [](PSS::Parameters& p) { p.number_of_neighbors(2); }}},
+    {"normal_smoothing_weight", {[](PSS::Parameters& p) { p.normal_smoothing_weight(-0.1); }, [=](PSS::Parameters& p) { p.normal_smoothing_weight(inf); }}},
+    {"opposite_normal_threshold", {[](PSS::Parameters& p) { p.opposite_normal_threshold(-1.5); }, [](PSS::Parameters& p) { p.opposite_normal_threshold(0.1); }}},
+    {"density_threshold", {[](PSS::Parameters& p) { p.density_threshold(-1); }, [](PSS::Parameters& p) { p.density_threshold(0); }}},
+    {"distance_weight", {[](PSS::Parameters& p) { p.distance_weight(-1); }, [=](PSS::Parameters& p) { p.distance_weight(nan); }}},
+    {"normal_variation_weight", {[](PSS::Parameters& p) { p.normal_variation_weight(-1); }}},
+    {"curvature_weight", {[](PSS::Parameters& p) { p.curvature_weight(-1); }}},
+    {"pruning_threshold", {[](PSS::Parameters& p) { p.pruning_threshold(1.5); }, [](PSS::Parameters& p) { p.pruning_threshold(1); }, [](PSS::Parameters& p) { p.pruning_threshold(-0.1); }}},
+    {"number_of_geometry_neighbors", {[](PSS::Parameters& p) { p.number_of_geometry_neighbors(5); }}},
+    {"tube_radius_factor", {[](PSS::Parameters& p) { p.tube_radius_factor(0); }}},
+    {"facet_dead_zone", {[](PSS::Parameters& p) { p.facet_dead_zone(0.5); }, [](PSS::Parameters& p) { p.facet_dead_zone(-0.01); }}},
+    {"long_pair_factor", {[](PSS::Parameters& p) { p.long_pair_factor(0); }}},
+    {"ball_ratio", {[](PSS::Parameters& p) { p.ball_ratio(1.01); }, [](PSS::Parameters& p) { p.ball_ratio(-0.01); }}},
+    {"max_chord_angle", {[](PSS::Parameters& p) { p.max_chord_angle(0); }, [](PSS::Parameters& p) { p.max_chord_angle(181); }}},
+    {"object_link_factor", {[](PSS::Parameters& p) { p.object_link_factor(0); }, [=](PSS::Parameters& p) { p.object_link_factor(nan); }}},
+    {"distance_sigma_ratio", {[](PSS::Parameters& p) { p.distance_sigma_ratio(-2); }}},
+    {"min_clusters", {[](PSS::Parameters& p) { p.min_clusters(0); }}},
+    {"max_clusters", {[](PSS::Parameters& p) { p.max_clusters(0); }}},
+    {"kmeans_restarts", {[](PSS::Parameters& p) { p.kmeans_restarts(0); }}},
+    {"skeletal_point_spacing", {[](PSS::Parameters& p) { p.skeletal_point_spacing(0); }}},
+    {"loop_distance_factor", {[](PSS::Parameters& p) { p.loop_distance_factor(0); }}},
+    {"expected_genus", {[](PSS::Parameters& p) { p.expected_genus(-2); }}},
+    {"min_points", {[](PSS::Parameters& p) { p.min_points(19); }}},
+    {"max_relevant_point_visits", {[](PSS::Parameters& p) { p.max_relevant_point_visits(0); }}},
+    {"orientation_step", {[](PSS::Parameters& p) { p.orientation_step(0); }}},
+    {"max_orientation_points", {[](PSS::Parameters& p) { p.max_orientation_points(999); }}},
+    {"max_spectral_points", {[](PSS::Parameters& p) { p.max_spectral_points(9); }}},
+  };
+  for(const auto& setting : bad)
+    for(const Set& set : setting.second)
+    {
+      INFO(setting.first);
+      PSS::Parameters p;
+      const PSS::Parameters before = p;
+      bool thrown = false;
+      try { set(p); }
+      catch(const PSS::Invalid_parameter& e)
+      {
+        thrown = true;
+        const std::string what = e.what();
+        INFO(what);
+        CHECK(e.setting() == setting.first);
+        CHECK(what.find(setting.first) != std::string::npos);
+        CHECK(what.find("allowed") != std::string::npos);
+      }
+      CHECK(thrown);
+      // the settings are left as they were
+      CHECK(p.number_of_neighbors() == before.number_of_neighbors());
+      CHECK(p.pruning_threshold() == before.pruning_threshold());
+      CHECK(p.density_threshold() == before.density_threshold());
+    }
+
+  // an Invalid_parameter is a std::invalid_argument; the ends of the ranges are accepted
+  CHECK_THROWS_AS(PSS::Parameters().number_of_neighbors(1), std::invalid_argument);
+  CHECK_NOTHROW(PSS::Parameters().number_of_neighbors(3).number_of_geometry_neighbors(6).opposite_normal_threshold(-1)
+                  .opposite_normal_threshold(0).pruning_threshold(0).ball_ratio(0).ball_ratio(1).max_chord_angle(180)
+                  .facet_dead_zone(0).expected_genus(-1).min_points(20).max_orientation_points(1000).max_spectral_points(10)
+                  .normal_smoothing_weight(0).distance_weight(0).min_regions_per_pass(0).smoothing_passes(0));
 }
 
 TEST_CASE("Sphere: exactly six distance extremes, on the axes", "[features]")

@@ -38,6 +38,21 @@ private:
 };
 
 /// \ingroup PkgPointSetSkeletonizationRef
+/// \brief thrown by the setters of `Parameters` when a value is outside the allowed range
+/// of the setting (in every build type). `what()` names the setting, the value and the range.
+class Invalid_parameter : public std::invalid_argument
+{
+public:
+  /// creates the exception for the setting named `setting` (for example `"number_of_neighbors"`)
+  Invalid_parameter(const std::string& setting, const std::string& message)
+    : std::invalid_argument(message), m_setting(setting) {}
+  /// returns the name of the setting, the name of its getter in `Parameters`
+  const std::string& setting() const { return m_setting; }
+private:
+  std::string m_setting;
+};
+
+/// \ingroup PkgPointSetSkeletonizationRef
 /// \brief thrown by the low-level steps when the progress callback returned `false`.
 /// `operator()` catches it, leaves the skeleton empty and returns `false`.
 class Cancelled : public std::runtime_error

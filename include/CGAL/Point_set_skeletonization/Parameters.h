@@ -9,12 +9,29 @@
 #ifndef CGAL_POINT_SET_SKELETONIZATION_PARAMETERS_H
 #define CGAL_POINT_SET_SKELETONIZATION_PARAMETERS_H
 
-#include <CGAL/assertions.h>
+#include <CGAL/Point_set_skeletonization/Exceptions.h>
+#include <CGAL/Point_set_skeletonization/version.h>
 
+#include <cmath>
 #include <cstddef>
+#include <sstream>
+#include <string>
 
 namespace CGAL {
 namespace Point_set_skeletonization {
+namespace internal {
+
+// Setters check their value in every build type: a bad setting must not run silently or hang.
+template <class T>
+void check_setting(bool valid, const char* setting, T value, const char* range)
+{
+  if(valid) return;
+  std::ostringstream message;
+  message << "invalid setting " << setting << " = " << value << ": allowed " << range;
+  throw Invalid_parameter(setting, message.str());
+}
+
+} // namespace internal
 
 /// \ingroup PkgPointSetSkeletonizationRef
 /// \brief the frame whose box defines the distance field substitution of Eq.\ (1).
@@ -86,7 +103,10 @@ enum class Pruning_rule {
 ///
 /// Each getter returns the value, and the setter of the same name sets it and returns
 /// `*this`, so settings chain: `Parameters().number_of_neighbors(8).pruning_threshold(0.1)`.
-/// The defaults are those of Table 1 of the paper where it gives one.
+/// The defaults are those of Table 1 of the paper where it gives one. Each setter checks its
+/// value in every build type and throws `Invalid_parameter`, which names the setting and its
+/// allowed range, for a value outside the range given with the setting (NaN and infinities
+/// included).
 class Parameters
 {
 public:
@@ -101,60 +121,60 @@ public:
   /// This parameter corresponds to k in Table 1 of the paper.
   /// %Default: 8. Range: at least 3.
   std::size_t number_of_neighbors() const { return m_k; }
-  /// sets `number_of_neighbors()` and returns `*this`. \pre `k >= 3`
-  Parameters& number_of_neighbors(std::size_t k) { CGAL_precondition(k >= 3); m_k = k; return *this; }
+  /// sets `number_of_neighbors()` and returns `*this`; throws `Invalid_parameter` outside the range
+  Parameters& number_of_neighbors(std::size_t k) { internal::check_setting(k >= 3, "number_of_neighbors", k, "at least 3"); m_k = k; return *this; }
 
   /// the weight of the Laplacian term of the normal optimisation.
   /// This parameter corresponds to λ in Eq. (2) of the paper; 0 keeps the estimated normals.
   /// %Default: 1.2. Range: [0, 2] in Table 1 of the paper; any non-negative value is accepted.
   double normal_smoothing_weight() const { return m_lambda; }
-  /// sets `normal_smoothing_weight()` and returns `*this`. \pre `v >= 0`
-  Parameters& normal_smoothing_weight(double v) { CGAL_precondition(v >= 0); m_lambda = v; return *this; }
+  /// sets `normal_smoothing_weight()` and returns `*this`; throws `Invalid_parameter` outside the range
+  Parameters& normal_smoothing_weight(double v) { internal::check_setting(std::isfinite(v) && v >= 0, "normal_smoothing_weight", v, "finite, at least 0"); m_lambda = v; return *this; }
 
   /// the cosine below which two normals are opposite.
   /// A point is a candidate relevant point of a feature point when the cosine of the angle between
   /// their normals is below this threshold. This parameter corresponds to θ in Section 4.3 of the paper.
   /// %Default: −0.5 (more than 120°). Range: [−1, 0].
   double opposite_normal_threshold() const { return m_theta; }
-  /// sets `opposite_normal_threshold()` and returns `*this`. \pre `v >= -1 && v <= 0`
-  Parameters& opposite_normal_threshold(double v) { CGAL_precondition(v >= -1 && v <= 0); m_theta = v; return *this; }
+  /// sets `opposite_normal_threshold()` and returns `*this`; throws `Invalid_parameter` outside the range
+  Parameters& opposite_normal_threshold(double v) { internal::check_setting(std::isfinite(v) && v >= -1 && v <= 0, "opposite_normal_threshold", v, "[-1, 0]"); m_theta = v; return *this; }
 
   /// the density below which region growing stops coarsening a group.
   /// It is used with `Region_growing_stop::Density` only.
   /// This parameter corresponds to τ in Eq. (4) of the paper.
   /// %Default: 20. Range: positive.
   double density_threshold() const { return m_tau; }
-  /// sets `density_threshold()` and returns `*this`. \pre `v > 0`
-  Parameters& density_threshold(double v) { CGAL_precondition(v > 0); m_tau = v; return *this; }
+  /// sets `density_threshold()` and returns `*this`; throws `Invalid_parameter` outside the range
+  Parameters& density_threshold(double v) { internal::check_setting(std::isfinite(v) && v > 0, "density_threshold", v, "finite, positive"); m_tau = v; return *this; }
 
   /// the weight of the Euclidean distance slice of the affinity tensor.
   /// This parameter corresponds to ω(1) in Section 5.1 of the paper.
   /// %Default: 0.7. Range: [0.6, 1] in Table 1 of the paper; any non-negative value is accepted.
   double distance_weight() const { return m_omega[0]; }
-  /// sets `distance_weight()` and returns `*this`. \pre `v >= 0`
-  Parameters& distance_weight(double v) { CGAL_precondition(v >= 0); m_omega[0] = v; return *this; }
+  /// sets `distance_weight()` and returns `*this`; throws `Invalid_parameter` outside the range
+  Parameters& distance_weight(double v) { internal::check_setting(std::isfinite(v) && v >= 0, "distance_weight", v, "finite, at least 0"); m_omega[0] = v; return *this; }
 
   /// the weight of the normal angle slice of the affinity tensor.
   /// This parameter corresponds to ω(2) in Section 5.1 of the paper.
   /// %Default: 0.3. Range: [0, 0.4] in Table 1 of the paper; any non-negative value is accepted.
   double normal_variation_weight() const { return m_omega[1]; }
-  /// sets `normal_variation_weight()` and returns `*this`. \pre `v >= 0`
-  Parameters& normal_variation_weight(double v) { CGAL_precondition(v >= 0); m_omega[1] = v; return *this; }
+  /// sets `normal_variation_weight()` and returns `*this`; throws `Invalid_parameter` outside the range
+  Parameters& normal_variation_weight(double v) { internal::check_setting(std::isfinite(v) && v >= 0, "normal_variation_weight", v, "finite, at least 0"); m_omega[1] = v; return *this; }
 
   /// the weight of the mean curvature slice of the affinity tensor.
   /// This parameter corresponds to ω(3) in Section 5.1 of the paper.
   /// %Default: 0.3. Range: [0, 0.4] in Table 1 of the paper; any non-negative value is accepted.
   double curvature_weight() const { return m_omega[2]; }
-  /// sets `curvature_weight()` and returns `*this`. \pre `v >= 0`
-  Parameters& curvature_weight(double v) { CGAL_precondition(v >= 0); m_omega[2] = v; return *this; }
+  /// sets `curvature_weight()` and returns `*this`; throws `Invalid_parameter` outside the range
+  Parameters& curvature_weight(double v) { internal::check_setting(std::isfinite(v) && v >= 0, "curvature_weight", v, "finite, at least 0"); m_omega[2] = v; return *this; }
 
   /// the relative length below which terminal branches are pruned.
   /// A terminal branch shorter than this fraction of the diameter of the skeleton is removed.
   /// This parameter corresponds to α in Section 6.1 of the paper.
   /// %Default: 0.1. Range: [0, 1).
   double pruning_threshold() const { return m_alpha; }
-  /// sets `pruning_threshold()` and returns `*this`. \pre `v >= 0 && v < 1`
-  Parameters& pruning_threshold(double v) { CGAL_precondition(v >= 0 && v < 1); m_alpha = v; return *this; }
+  /// sets `pruning_threshold()` and returns `*this`; throws `Invalid_parameter` outside the range
+  Parameters& pruning_threshold(double v) { internal::check_setting(std::isfinite(v) && v >= 0 && v < 1, "pruning_threshold", v, "[0, 1)"); m_alpha = v; return *this; }
 
   /// @}
 
@@ -162,11 +182,11 @@ public:
   /// @{
 
   /// the number of neighbours used for PCA normals, MST orientation and jet fitting.
-  /// Not in the paper (its Table 1 has a single k); the symbol k_geom is used in the design notes.
+  /// Not in the paper (its Table 1 has a single k).
   /// %Default: 18. Range: at least 6.
   std::size_t number_of_geometry_neighbors() const { return m_k_geom; }
-  /// sets `number_of_geometry_neighbors()` and returns `*this`. \pre `k >= 6`
-  Parameters& number_of_geometry_neighbors(std::size_t k) { CGAL_precondition(k >= 6); m_k_geom = k; return *this; }
+  /// sets `number_of_geometry_neighbors()` and returns `*this`; throws `Invalid_parameter` outside the range
+  Parameters& number_of_geometry_neighbors(std::size_t k) { internal::check_setting(k >= 6, "number_of_geometry_neighbors", k, "at least 6"); m_k_geom = k; return *this; }
 
   /// the frame whose box defines the distance field substitution (Section 4.1).
   /// Not a setting of the paper, which uses the axis-aligned box, `Frame::World_AABB`.
@@ -191,11 +211,11 @@ public:
   Parameters& relevant_point_rule(Point_set_skeletonization::Relevant_point_rule v) { m_relevant_point_rule = v; return *this; }
 
   /// the radius of the ray tube of `Relevant_point_rule::Ray_tube`, in units of the average point spacing h.
-  /// Not in the paper; the symbol ρ/h is used in the design notes.
+  /// Not in the paper.
   /// %Default: 2. Range: positive.
   double tube_radius_factor() const { return m_tube_factor; }
-  /// sets `tube_radius_factor()` and returns `*this`. \pre `v > 0`
-  Parameters& tube_radius_factor(double v) { CGAL_precondition(v > 0); m_tube_factor = v; return *this; }
+  /// sets `tube_radius_factor()` and returns `*this`; throws `Invalid_parameter` outside the range
+  Parameters& tube_radius_factor(double v) { internal::check_setting(std::isfinite(v) && v > 0, "tube_radius_factor", v, "finite, positive"); m_tube_factor = v; return *this; }
 
   /// where the cross-section centroid of a pair lies (Section 4.3).
   /// %Default: `Centroid_rule::Shift`, as in Section 4.3 of the paper; `Centroid_rule::Midpoint`
@@ -205,68 +225,35 @@ public:
   Parameters& centroid_rule(Point_set_skeletonization::Centroid_rule v) { m_centroid_rule = v; return *this; }
 
   /// the smallest absolute value of a normal component that yields a relevant facet (Proposition 1).
-  /// Not in the paper; the symbol ε_f is used in the design notes, and 0 is the paper's rule.
+  /// Not in the paper; 0 is the paper's rule.
   /// %Default: 0.05. Range: [0, 0.5).
   double facet_dead_zone() const { return m_facet_dead_zone; }
-  /// sets `facet_dead_zone()` and returns `*this`. \pre `v >= 0 && v < 0.5`
-  Parameters& facet_dead_zone(double v) { CGAL_precondition(v >= 0 && v < 0.5); m_facet_dead_zone = v; return *this; }
+  /// sets `facet_dead_zone()` and returns `*this`; throws `Invalid_parameter` outside the range
+  Parameters& facet_dead_zone(double v) { internal::check_setting(std::isfinite(v) && v >= 0 && v < 0.5, "facet_dead_zone", v, "[0, 0.5)"); m_facet_dead_zone = v; return *this; }
 
   /// the factor of the long-pair ("toe tip") rule of Section 4.3.
   /// A pair longer than this factor times the mean pair length of its k nearest feature points is
-  /// rejected; the paper compares with the mean itself, a factor of 1. The symbol γ is used in the
-  /// design notes.
+  /// rejected; the paper compares with the mean itself, a factor of 1.
   /// %Default: 1. Range: positive.
   double long_pair_factor() const { return m_gamma; }
-  /// sets `long_pair_factor()` and returns `*this`. \pre `v > 0`
-  Parameters& long_pair_factor(double v) { CGAL_precondition(v > 0); m_gamma = v; return *this; }
+  /// sets `long_pair_factor()` and returns `*this`; throws `Invalid_parameter` outside the range
+  Parameters& long_pair_factor(double v) { internal::check_setting(std::isfinite(v) && v > 0, "long_pair_factor", v, "finite, positive"); m_gamma = v; return *this; }
 
   /// the ratio of the check that rejects centroids too close to the surface.
   /// A centroid whose nearest input point is closer than this ratio times its step (half its pair
-  /// length) is rejected. Not in the paper; the symbol β is used in the design notes.
+  /// length) is rejected. Not in the paper.
   /// %Default: 0.5. Range: [0, 1]; 0 switches the check off.
   double ball_ratio() const { return m_beta; }
-  /// sets `ball_ratio()` and returns `*this`. \pre `v >= 0 && v <= 1`
-  Parameters& ball_ratio(double v) { CGAL_precondition(v >= 0 && v <= 1); m_beta = v; return *this; }
+  /// sets `ball_ratio()` and returns `*this`; throws `Invalid_parameter` outside the range
+  Parameters& ball_ratio(double v) { internal::check_setting(std::isfinite(v) && v >= 0 && v <= 1, "ball_ratio", v, "[0, 1]"); m_beta = v; return *this; }
 
   /// the largest angle, in degrees, between a pair's chord and the normal at its relevant point.
   /// The chord of a cross-section through its centre is normal to the surface at both ends; a more
   /// oblique pair is rejected. Not in the paper, which has no such check.
   /// %Default: 20. Range: (0, 180]; 180 switches the check off.
   double max_chord_angle() const { return m_max_chord_angle; }
-  /// sets `max_chord_angle()` and returns `*this`. \pre `v > 0 && v <= 180`
-  Parameters& max_chord_angle(double v) { CGAL_precondition(v > 0 && v <= 180); m_max_chord_angle = v; return *this; }
-
-  /// the largest number of points read by the paper's nearest-point scan of one feature
-  /// point (the points of the orthant behind the feature, condition (2), nearest first, whose
-  /// normals may be opposite).
-  /// Not in the paper; it bounds the running time on large, fat parts.
-  /// %Default: 50000. Range: positive.
-  std::size_t max_relevant_point_visits() const { return m_max_visits; }
-  /// sets `max_relevant_point_visits()` and returns `*this`. \pre `v > 0`
-  Parameters& max_relevant_point_visits(std::size_t v) { CGAL_precondition(v > 0); m_max_visits = v; return *this; }
-
-  /// which points CGAL's minimum spanning tree orients (Section 4.2 (a)): with 1, every point
-  /// (up to `max_orientation_points()`); with s > 1 and at least 10 000 points, every s-th
-  /// point of an internal order along a space-filling curve, an evenly spread subset, and
-  /// every other point takes the sign of its nearest oriented neighbour with a similar normal.
-  /// Not in the paper. The tree is sequential code and takes about 1.8 kB per point: 2 makes
-  /// the normal stage 1.6 times as fast and lowers the peak memory by 25% (elephant, 100 000
-  /// points), but the skeletons change. On the quality suite as many ground-truth
-  /// topologies are right (84 of 108) and the mean centredness is 0.837 instead of 0.840,
-  /// but the man model at 20 000 points loses its head branch.
-  /// %Default: 1. Range: positive.
-  std::size_t orientation_step() const { return m_orientation_step; }
-  /// sets `orientation_step()` and returns `*this`. \pre `v >= 1`
-  Parameters& orientation_step(std::size_t v) { CGAL_precondition(v >= 1); m_orientation_step = v; return *this; }
-
-  /// the largest number of points oriented by CGAL's minimum spanning tree (Section 4.2 (a)).
-  /// Beyond it, the tree orients an evenly spread subset of that many points and every other
-  /// point takes the sign of its nearest oriented neighbour with a similar normal. Not in the
-  /// paper; the tree's graph takes about 1.8 kB per point (1.8 GB at a million points).
-  /// %Default: 250000. Range: at least 1000.
-  std::size_t max_orientation_points() const { return m_max_orientation_points; }
-  /// sets `max_orientation_points()` and returns `*this`. \pre `v >= 1000`
-  Parameters& max_orientation_points(std::size_t v) { CGAL_precondition(v >= 1000); m_max_orientation_points = v; return *this; }
+  /// sets `max_chord_angle()` and returns `*this`; throws `Invalid_parameter` outside the range
+  Parameters& max_chord_angle(double v) { internal::check_setting(std::isfinite(v) && v > 0 && v <= 180, "max_chord_angle", v, "(0, 180]"); m_max_chord_angle = v; return *this; }
 
   /// how far apart two objects must be. Two input points belong to one object when a chain of
   /// k-nearest-neighbour links joins them, each link shorter than this factor times the smaller
@@ -276,8 +263,8 @@ public:
   /// which merges all components into one.
   /// %Default: 3. Range: positive.
   double object_link_factor() const { return m_object_link_factor; }
-  /// sets `object_link_factor()` and returns `*this`. \pre `v > 0`
-  Parameters& object_link_factor(double v) { CGAL_precondition(v > 0); m_object_link_factor = v; return *this; }
+  /// sets `object_link_factor()` and returns `*this`; throws `Invalid_parameter` outside the range
+  Parameters& object_link_factor(double v) { internal::check_setting(std::isfinite(v) && v > 0, "object_link_factor", v, "finite, positive"); m_object_link_factor = v; return *this; }
 
   /// how the affinity tensor of Section 5.1 is decomposed.
   /// Not a setting of the paper, whose reading of its mode-n unfoldings is ambiguous.
@@ -298,38 +285,28 @@ public:
   /// itself, a kernel so wide that it resolves only three or four parts (a 5-arm star gives
   /// K = 3). Not in the paper. %Default: 0.5. Range: positive; 1 is the paper.
   double distance_sigma_ratio() const { return m_sigma_ratio; }
-  /// sets `distance_sigma_ratio()` and returns `*this`. \pre `v > 0`
-  Parameters& distance_sigma_ratio(double v) { CGAL_precondition(v > 0); m_sigma_ratio = v; return *this; }
+  /// sets `distance_sigma_ratio()` and returns `*this`; throws `Invalid_parameter` outside the range
+  Parameters& distance_sigma_ratio(double v) { internal::check_setting(std::isfinite(v) && v > 0, "distance_sigma_ratio", v, "finite, positive"); m_sigma_ratio = v; return *this; }
 
   /// the smallest number K_min of spectral clusters.
   /// Not in the paper. %Default: 2. Range: at least 1 (2 skips the always largest first gap).
   std::size_t min_clusters() const { return m_K_min; }
-  /// sets `min_clusters()` and returns `*this`. \pre `v >= 1`
-  Parameters& min_clusters(std::size_t v) { CGAL_precondition(v >= 1); m_K_min = v; return *this; }
+  /// sets `min_clusters()` and returns `*this`; throws `Invalid_parameter` outside the range
+  Parameters& min_clusters(std::size_t v) { internal::check_setting(v >= 1, "min_clusters", v, "at least 1"); m_K_min = v; return *this; }
 
   /// the largest number K_max of spectral clusters.
   /// K is also at most the number of centroids divided by k. Not in the paper.
-  /// %Default: 30. Range: at least 1, and at least `min_clusters()`.
+  /// %Default: 30. Range: at least 1; a value below `min_clusters()` counts as `min_clusters()`.
   std::size_t max_clusters() const { return m_K_max; }
-  /// sets `max_clusters()` and returns `*this`. \pre `v >= 1`
-  Parameters& max_clusters(std::size_t v) { CGAL_precondition(v >= 1); m_K_max = v; return *this; }
-
-  /// the largest number m_max of centroids clustered directly.
-  /// Beyond it, the spectral clustering runs on a farthest-point subsample of this size, and every
-  /// other centroid takes the label of its nearest sample. Not in the paper. Memory: each of
-  /// the three affinity matrices takes 8 m_max^2 bytes (72 MB at 3000), and with the parallel
-  /// tag up to three exist at once.
-  /// %Default: 3000. Range: at least 10.
-  std::size_t max_spectral_points() const { return m_m_max; }
-  /// sets `max_spectral_points()` and returns `*this`. \pre `v >= 10`
-  Parameters& max_spectral_points(std::size_t v) { CGAL_precondition(v >= 10); m_m_max = v; return *this; }
+  /// sets `max_clusters()` and returns `*this`; throws `Invalid_parameter` outside the range
+  Parameters& max_clusters(std::size_t v) { internal::check_setting(v >= 1, "max_clusters", v, "at least 1"); m_K_max = v; return *this; }
 
   /// the number of k-means++ restarts of the spectral clustering.
   /// The clustering with the lowest inertia is kept. Not in the paper.
   /// %Default: 10. Range: at least 1.
   std::size_t kmeans_restarts() const { return m_restarts; }
-  /// sets `kmeans_restarts()` and returns `*this`. \pre `v >= 1`
-  Parameters& kmeans_restarts(std::size_t v) { CGAL_precondition(v >= 1); m_restarts = v; return *this; }
+  /// sets `kmeans_restarts()` and returns `*this`; throws `Invalid_parameter` outside the range
+  Parameters& kmeans_restarts(std::size_t v) { internal::check_setting(v >= 1, "kmeans_restarts", v, "at least 1"); m_restarts = v; return *this; }
 
   /// the seed of every random choice (the k-means++ initialisations).
   /// The result is deterministic for a given seed. Not in the paper.
@@ -357,8 +334,8 @@ public:
   /// It is used with `Region_growing_stop::Spacing` only; a larger value gives fewer skeleton vertices.
   /// Not in the paper. %Default: 0.5. Range: positive.
   double skeletal_point_spacing() const { return m_spacing_factor; }
-  /// sets `skeletal_point_spacing()` and returns `*this`. \pre `v > 0`
-  Parameters& skeletal_point_spacing(double v) { CGAL_precondition(v > 0); m_spacing_factor = v; return *this; }
+  /// sets `skeletal_point_spacing()` and returns `*this`; throws `Invalid_parameter` outside the range
+  Parameters& skeletal_point_spacing(double v) { internal::check_setting(std::isfinite(v) && v > 0, "skeletal_point_spacing", v, "finite, positive"); m_spacing_factor = v; return *this; }
 
   /// the smallest number of regions of a region-growing pass.
   /// A pass that would give fewer regions is not started. Not in the paper.
@@ -403,15 +380,15 @@ public:
   /// "twice the average edge length" of Section 6.4 of the paper.
   /// %Default: 2. Range: positive.
   double loop_distance_factor() const { return m_loop_factor; }
-  /// sets `loop_distance_factor()` and returns `*this`. \pre `v > 0`
-  Parameters& loop_distance_factor(double v) { CGAL_precondition(v > 0); m_loop_factor = v; return *this; }
+  /// sets `loop_distance_factor()` and returns `*this`; throws `Invalid_parameter` outside the range
+  Parameters& loop_distance_factor(double v) { internal::check_setting(std::isfinite(v) && v > 0, "loop_distance_factor", v, "finite, positive"); m_loop_factor = v; return *this; }
 
   /// the genus of the shape when it is known, or −1 when it is unknown.
   /// When it is known, at most that many loops are formed (Section 6.4). Not a setting of the paper.
   /// %Default: −1. Range: at least −1.
   int expected_genus() const { return m_expected_genus; }
-  /// sets `expected_genus()` and returns `*this`. \pre `v >= -1`
-  Parameters& expected_genus(int v) { CGAL_precondition(v >= -1); m_expected_genus = v; return *this; }
+  /// sets `expected_genus()` and returns `*this`; throws `Invalid_parameter` outside the range
+  Parameters& expected_genus(int v) { internal::check_setting(v >= -1, "expected_genus", v, "at least -1"); m_expected_genus = v; return *this; }
 
   /// the number of passes of the Laplacian smoothing of Eq.\ (5) (Section 6.3).
   /// The paper does not say; 0 switches the smoothing off.
@@ -424,8 +401,57 @@ public:
   /// Inputs with fewer (distinct) points are rejected with `Invalid_input::Too_few_points`.
   /// Not in the paper. %Default: 300. Range: at least 20.
   std::size_t min_points() const { return m_min_points; }
-  /// sets `min_points()` and returns `*this`. \pre `v >= 20`
-  Parameters& min_points(std::size_t v) { CGAL_precondition(v >= 20); m_min_points = v; return *this; }
+  /// sets `min_points()` and returns `*this`; throws `Invalid_parameter` outside the range
+  Parameters& min_points(std::size_t v) { internal::check_setting(v >= 20, "min_points", v, "at least 20"); m_min_points = v; return *this; }
+
+  /// @}
+
+  /// \name Advanced settings
+  /// Caps on the work and memory of single stages, for very large or unusual inputs; the
+  /// defaults suit every input of the test and benchmark suites.
+  /// @{
+
+  /// the largest number of points read by the paper's nearest-point scan of one feature
+  /// point (the points of the orthant behind the feature, condition (2), nearest first, whose
+  /// normals may be opposite).
+  /// Not in the paper; it bounds the running time on large, fat parts.
+  /// %Default: 50000. Range: positive.
+  std::size_t max_relevant_point_visits() const { return m_max_visits; }
+  /// sets `max_relevant_point_visits()` and returns `*this`; throws `Invalid_parameter` outside the range
+  Parameters& max_relevant_point_visits(std::size_t v) { internal::check_setting(v > 0, "max_relevant_point_visits", v, "at least 1"); m_max_visits = v; return *this; }
+
+  /// which points CGAL's minimum spanning tree orients (Section 4.2 (a)): with 1, every point
+  /// (up to `max_orientation_points()`); with s > 1 and at least 10 000 points, every s-th
+  /// point of an internal order along a space-filling curve, an evenly spread subset, and
+  /// every other point takes the sign of its nearest oriented neighbour with a similar normal.
+  /// Not in the paper. The tree is sequential code and takes about 1.8 kB per point: 2 makes
+  /// the normal stage 1.6 times as fast and lowers the peak memory by 25% (elephant, 100 000
+  /// points), but the skeletons change. On the quality suite as many ground-truth
+  /// topologies are right (84 of 108) and the mean centredness is 0.837 instead of 0.840,
+  /// but the man model at 20 000 points loses its head branch.
+  /// %Default: 1. Range: positive.
+  std::size_t orientation_step() const { return m_orientation_step; }
+  /// sets `orientation_step()` and returns `*this`; throws `Invalid_parameter` outside the range
+  Parameters& orientation_step(std::size_t v) { internal::check_setting(v >= 1, "orientation_step", v, "at least 1"); m_orientation_step = v; return *this; }
+
+  /// the largest number of points oriented by CGAL's minimum spanning tree (Section 4.2 (a)).
+  /// Beyond it, the tree orients an evenly spread subset of that many points and every other
+  /// point takes the sign of its nearest oriented neighbour with a similar normal. Not in the
+  /// paper; the tree's graph takes about 1.8 kB per point (1.8 GB at a million points).
+  /// %Default: 250000. Range: at least 1000.
+  std::size_t max_orientation_points() const { return m_max_orientation_points; }
+  /// sets `max_orientation_points()` and returns `*this`; throws `Invalid_parameter` outside the range
+  Parameters& max_orientation_points(std::size_t v) { internal::check_setting(v >= 1000, "max_orientation_points", v, "at least 1000"); m_max_orientation_points = v; return *this; }
+
+  /// the largest number m_max of centroids clustered directly.
+  /// Beyond it, the spectral clustering runs on a farthest-point subsample of this size, and every
+  /// other centroid takes the label of its nearest sample. Not in the paper. Memory: each of
+  /// the three affinity matrices takes 8 m_max^2 bytes (72 MB at 3000), and with the parallel
+  /// tag up to three exist at once.
+  /// %Default: 3000. Range: at least 10.
+  std::size_t max_spectral_points() const { return m_m_max; }
+  /// sets `max_spectral_points()` and returns `*this`; throws `Invalid_parameter` outside the range
+  Parameters& max_spectral_points(std::size_t v) { internal::check_setting(v >= 10, "max_spectral_points", v, "at least 10"); m_m_max = v; return *this; }
 
   /// @}
 
