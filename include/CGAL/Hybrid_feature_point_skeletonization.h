@@ -124,7 +124,7 @@ public:
 private:
   typedef Point_set_skeletonization::internal::Vec3 Vec3;
   typedef Point_set_skeletonization::internal::Neighbor_search<Geom_traits> Search;
-  CGAL_static_assertion_msg((std::is_same<FT, double>::value), "the traits' FT must be double");
+  static_assert(std::is_same<FT, double>::value, "the traits' FT must be double");
 
 public:
   /// \name Constructor
@@ -150,10 +150,8 @@ public:
   /// \name Options
   /// @{
 
-  /// the settings (read only)
+  /// the settings; they change only through `set_options()`
   const Parameters& options() const { return m_options; }
-  /// the settings; changing them discards the results of every stage
-  Parameters& options() { reset(); return m_options; }
   /// replaces the settings and discards the results of every stage
   void set_options(const Parameters& options) { reset(); m_options = options; }
 

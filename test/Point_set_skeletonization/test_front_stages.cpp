@@ -220,7 +220,7 @@ TEST_CASE("Sphere: exactly six distance extremes, on the axes", "[features]")
   const Sample s = sphere(20000, 1.);
   Points points = to_points(s.points);
   Skeletonization sk(points);
-  sk.options().frame(PSS::Frame::World_AABB);
+  sk.set_options(PSS::Parameters().frame(PSS::Frame::World_AABB));
   sk.compute_hybrid_feature_points();
   std::size_t d_features = 0;
   for(std::size_t f = 0; f < sk.number_of_feature_points(); ++f)
