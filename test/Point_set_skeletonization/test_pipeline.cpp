@@ -469,6 +469,90 @@ TEST_CASE("Free function on a Point_set_3 (sequential) equals the class (paralle
   }
 }
 
+namespace {
+
+bool same_skeleton(const Skeleton& a, const Skeleton& b)
+{
+  if(boost::num_vertices(a) != boost::num_vertices(b) || boost::num_edges(a) != boost::num_edges(b)) return false;
+  for(std::size_t v = 0; v < boost::num_vertices(a); ++v)
+    if(a[v].point != b[v].point || a[v].radius != b[v].radius || a[v].correspondence != b[v].correspondence) return false;
+  return true;
+}
+
+} // namespace
+
+TEST_CASE("Named parameters: settings, statistics and the seed, as CGAL's named parameters", "[skeleton][generic]")
+{
+  const Points points = to_points(capsule_union(y_arms(1, 5, 4, 3), 6000).points);
+  const PSS::Parameters coarse = PSS::Parameters().skeletal_point_spacing(2);
+
+  // settings() as the third argument gives what the Parameters argument gives
+  Skeleton with_parameters, with_named, with_defaults;
+  REQUIRE(CGAL::extract_hybrid_feature_point_skeleton<CGAL::Sequential_tag>(points, with_parameters, coarse));
+  PSS::Statistics statistics;
+  REQUIRE(CGAL::extract_hybrid_feature_point_skeleton<CGAL::Sequential_tag>(points, with_named,
+            PSS::parameters::statistics(statistics, PSS::parameters::settings(coarse))));
+  CHECK(same_skeleton(with_parameters, with_named));
+  REQUIRE(CGAL::extract_hybrid_feature_point_skeleton<CGAL::Sequential_tag>(points, with_defaults));
+  CHECK(boost::num_vertices(with_defaults) > boost::num_vertices(with_named));  // the settings were taken
+
+  // the statistics are those of the run
+  CHECK(statistics.input_points == points.size());
+  CHECK(statistics.skeleton_vertices == boost::num_vertices(with_named));
+  CHECK(statistics.skeleton_edges == boost::num_edges(with_named));
+  CHECK_FALSE(statistics.normals_from_input);
+
+  // CGAL's named parameters chain behind the package's, in any order
+  Skeleton chained;
+  REQUIRE(CGAL::extract_hybrid_feature_point_skeleton<CGAL::Sequential_tag>(points, chained,
+            PSS::parameters::settings(coarse).point_map(CGAL::Identity_property_map<K::Point_3>()).random_seed(0)));
+  CHECK(same_skeleton(chained, with_named));
+  Skeleton chained_before;
+  REQUIRE(CGAL::extract_hybrid_feature_point_skeleton<CGAL::Sequential_tag>(points, chained_before,
+            PSS::parameters::settings(coarse, CGAL::parameters::random_seed(0u))));
+  CHECK(same_skeleton(chained_before, with_named));
+
+  // the statistics are copied when the input is refused too
+  PSS::Statistics refused;
+  const Points few(points.begin(), points.begin() + 100);
+  Skeleton none;
+  CHECK_THROWS_AS(CGAL::extract_hybrid_feature_point_skeleton(few, none, PSS::parameters::statistics(refused)),
+                  PSS::Invalid_input);
+  CHECK(refused.input_points == few.size());
+}
+
+TEST_CASE("A Point_set_3 with a normal property: its normals are used by default", "[skeleton][generic]")
+{
+  const Sample sample = capsule_union(y_arms(1, 5, 4, 3), 6000);
+  CGAL::Point_set_3<K::Point_3> with_normals, without_normals;
+  with_normals.add_normal_map();
+  for(std::size_t i = 0; i < sample.points.size(); ++i)
+  {
+    const K::Point_3 p(sample.points[i][0], sample.points[i][1], sample.points[i][2]);
+    with_normals.insert(p, K::Vector_3(sample.normals[i][0], sample.normals[i][1], sample.normals[i][2]));
+    without_normals.insert(p);
+  }
+  REQUIRE(with_normals.has_normal_map());
+  REQUIRE_FALSE(without_normals.has_normal_map());
+
+  Skeleton by_default, explicit_map, estimated, from_vector;
+  PSS::Statistics st_default, st_explicit, st_estimated;
+  REQUIRE(CGAL::extract_hybrid_feature_point_skeleton<CGAL::Sequential_tag>(with_normals, by_default,
+            PSS::parameters::statistics(st_default)));
+  REQUIRE(CGAL::extract_hybrid_feature_point_skeleton<CGAL::Sequential_tag>(with_normals, explicit_map,
+            PSS::parameters::statistics(st_explicit, CGAL::parameters::normal_map(with_normals.normal_map()))));
+  CHECK(st_default.normals_from_input);
+  CHECK(st_explicit.normals_from_input);
+  CHECK(same_skeleton(by_default, explicit_map));
+
+  // without a normal property the normals are estimated: the result of a plain range of points
+  REQUIRE(CGAL::extract_hybrid_feature_point_skeleton<CGAL::Sequential_tag>(without_normals, estimated,
+            PSS::parameters::statistics(st_estimated)));
+  CHECK_FALSE(st_estimated.normals_from_input);
+  REQUIRE(CGAL::extract_hybrid_feature_point_skeleton<CGAL::Sequential_tag>(to_points(sample.points), from_vector));
+  CHECK(same_skeleton(estimated, from_vector));
+}
+
 TEST_CASE("A callback returning false cancels and leaves the skeleton empty", "[skeleton]")
 {
   const Points points = to_points(capsule_union(y_arms(1, 5, 4, 3), 6000).points);
