@@ -17,7 +17,8 @@ cmake -S . -B "$build" -DCMAKE_CXX_COMPILER="${PSS_SANITIZER_CXX:-clang++}" -DPS
 # inputs, on larger ones (40-70 s per test_quality test under ASan); with them CI would pass
 # its 30 minutes (29.2 min measured with test_pipeline in).
 targets="test_front_stages test_clustering test_skeleton_graph test_io test_robustness skeletonize_point_set"
-exclude="test_quality|test_pipeline|NOT_BUILT"
+# package_install_and_consume builds a project of its own, without the sanitizers.
+exclude="test_quality|test_pipeline|package_install_and_consume|NOT_BUILT"
 if [ "${PSS_SANITIZE_EXAMPLES:-0}" = 1 ]; then
   cmake --build "$build" -j"$(nproc)"
 else

@@ -1,8 +1,12 @@
 # The command-line program and the examples.
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 add_executable(skeletonize_point_set skeletonize_point_set.cpp)
 target_link_libraries(skeletonize_point_set PRIVATE Point_set_skeletonization Boost::program_options)
 target_compile_definitions(skeletonize_point_set PRIVATE
   PSS_SAMPLE_FILE="${CMAKE_CURRENT_SOURCE_DIR}/data/hand.xyz")
+if(PSS_INSTALL)
+  install(TARGETS skeletonize_point_set COMPONENT Program)
+endif()
 
 # The examples of the user manual; each is a ctest test (compilation_of__x, execution___of__x)
 # run in the __exec_test_dir folder of this build directory with the arguments of x.cmd.

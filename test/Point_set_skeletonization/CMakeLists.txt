@@ -41,3 +41,20 @@ if(TARGET skeletonize_point_set)
                    -DNONFINITE_BINARY=${CMAKE_CURRENT_SOURCE_DIR}/data/nonfinite_binary.ply
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/program_errors.cmake)
 endif()
+
+# The installed package works for a user: install into a temporary prefix, then build and run
+# a project that finds it with find_package(Point_set_skeletonization CONFIG REQUIRED).
+if(PSS_INSTALL)
+  add_test(NAME package_install_and_consume
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer
+                   -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DVERSION=${PROJECT_VERSION} -DCXX=${CMAKE_CXX_COMPILER}
+                   -DCGAL_DIR=${CGAL_DIR}
+                   -DSAMPLE=${PROJECT_SOURCE_DIR}/examples/Point_set_skeletonization/data/tripod.xyz
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_consume.cmake)
+endif()
+
+# As a subproject (add_subdirectory), the package gives its library target only.
+add_test(NAME package_as_subproject
+         COMMAND ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/subproject -B ${CMAKE_CURRENT_BINARY_DIR}/subproject
+                 -DPSS_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DCGAL_DIR=${CGAL_DIR} -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
+                 -DCMAKE_DISABLE_FIND_PACKAGE_Catch2=ON -DCMAKE_DISABLE_FIND_PACKAGE_Doxygen=ON)
