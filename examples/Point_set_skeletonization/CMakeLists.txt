@@ -3,7 +3,7 @@ find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 add_executable(skeletonize_point_set skeletonize_point_set.cpp)
 target_link_libraries(skeletonize_point_set PRIVATE Point_set_skeletonization Boost::program_options)
 target_compile_definitions(skeletonize_point_set PRIVATE
-  PSS_SAMPLE_FILE="${CMAKE_CURRENT_SOURCE_DIR}/data/hand.xyz")
+  PSS_SAMPLE_FILE="${CMAKE_CURRENT_SOURCE_DIR}/data/ring_with_arms.xyz")
 if(PSS_INSTALL)
   install(TARGETS skeletonize_point_set COMPONENT Program)
 endif()

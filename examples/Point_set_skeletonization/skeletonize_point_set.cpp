@@ -35,7 +35,7 @@ typedef CGAL::Point_set_3<Point, Vector> Point_set;
 typedef CGAL::Hybrid_feature_point_skeletonization<Point_set> Skeletonization;
 
 #ifndef PSS_SAMPLE_FILE
-#define PSS_SAMPLE_FILE "data/hand.xyz"
+#define PSS_SAMPLE_FILE "data/ring_with_arms.xyz"
 #endif
 
 namespace {

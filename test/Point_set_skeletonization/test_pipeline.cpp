@@ -14,8 +14,10 @@
 #include "test_shapes.h"
 #include "test_support.h"
 
+#include <fstream>
 #include <map>
 #include <sstream>
+#include <string>
 #include <vector>
 
 using namespace test_shapes;
@@ -480,6 +482,33 @@ bool same_skeleton(const Skeleton& a, const Skeleton& b)
 }
 
 } // namespace
+
+Points read_xyz(const std::string& path)
+{
+  std::ifstream in(path);
+  REQUIRE(in);
+  Points points;
+  double x, y, z;
+  while(in >> x >> y >> z) points.emplace_back(x, y, z);
+  return points;
+}
+
+TEST_CASE("Bundled samples: the ring with arms has a loop, three junctions and three limbs; the fist is a hard case", "[skeleton][real]")
+{
+  // the sample of the Quick start and of the program
+  const Run ring(read_xyz(PSS_EXAMPLE_DATA_DIR "/ring_with_arms.xyz"));
+  check_skeleton_invariants(ring.skeleton, ring.points.size());
+  CHECK(ring.topology.cycles == 1);
+  CHECK(ring.topology.junctions == 3);
+  CHECK(ring.topology.endpoints == 3);
+
+  // a clenched fist: touching fingers let loop forming close a spurious loop through the
+  // palm; without loop forming its skeleton is one tree
+  const Run fist(read_xyz(PSS_EXAMPLE_DATA_DIR "/hand.xyz"), PSS::Parameters().close_loops(false));
+  check_skeleton_invariants(fist.skeleton, fist.points.size());
+  CHECK(fist.topology.cycles == 0);
+  CHECK(fist.topology.endpoints >= 3);
+}
 
 TEST_CASE("Named parameters: settings, statistics and the seed, as CGAL's named parameters", "[skeleton][generic]")
 {
