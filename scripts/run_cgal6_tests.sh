@@ -40,4 +40,4 @@ case "$version" in
   *) echo "error: not built with CGAL 6" >&2; exit 1 ;;
 esac
 cd "$build"
-ctest --output-on-failure -j"$(nproc)" -R "^(${tests// /|}): |^program_bad_inputs$|^package_install_and_consume$"
+ctest --output-on-failure -j"$(nproc)" -R "^(${tests// /|}):|^program_bad_inputs$|^package_install_and_consume$"

@@ -493,7 +493,7 @@ Points read_xyz(const std::string& path)
   return points;
 }
 
-TEST_CASE("Bundled samples: the ring with arms has a loop, three junctions and three limbs; the fist is a hard case", "[skeleton][real]")
+TEST_CASE("Bundled samples: the ring with arms has a loop, three junctions and three limbs, the fist is a hard case", "[skeleton][real]")
 {
   // the sample of the Quick start and of the program
   const Run ring(read_xyz(PSS_EXAMPLE_DATA_DIR "/ring_with_arms.xyz"));
