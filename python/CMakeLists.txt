@@ -31,7 +31,9 @@ if(NOT pss_python_site_result EQUAL 0 OR pss_python_site STREQUAL "")
 endif()
 set(PSS_PYTHON_INSTALL_DIR "${pss_python_site}" CACHE STRING
     "Where the Python module is installed, relative to CMAKE_INSTALL_PREFIX")
-install(TARGETS point_set_skeletonization LIBRARY DESTINATION "${PSS_PYTHON_INSTALL_DIR}")
+if(PSS_INSTALL)
+  install(TARGETS point_set_skeletonization LIBRARY DESTINATION "${PSS_PYTHON_INSTALL_DIR}" COMPONENT Python)
+endif()
 
 # The pytest suite, run on the built module (and on the program, to compare the two).
 if(BUILD_TESTING)

@@ -11,7 +11,8 @@ foreach(name ${PSS_TESTS})
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE Point_set_skeletonization Catch2::Catch2WithMain)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-  target_compile_definitions(${name} PRIVATE PSS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  target_compile_definitions(${name} PRIVATE PSS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    PSS_EXAMPLE_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/Point_set_skeletonization/data")
   if(PSS_PRECOMPILED_HEADERS)
     list(GET PSS_TESTS 0 first)
     if(name STREQUAL first)
@@ -41,3 +42,20 @@ if(TARGET skeletonize_point_set)
                    -DNONFINITE_BINARY=${CMAKE_CURRENT_SOURCE_DIR}/data/nonfinite_binary.ply
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/program_errors.cmake)
 endif()
+
+# The installed package works for a user: install into a temporary prefix, then build and run
+# a project that finds it with find_package(Point_set_skeletonization CONFIG REQUIRED).
+if(PSS_INSTALL)
+  add_test(NAME package_install_and_consume
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer
+                   -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DVERSION=${PROJECT_VERSION} -DCXX=${CMAKE_CXX_COMPILER}
+                   -DCGAL_DIR=${CGAL_DIR}
+                   -DSAMPLE=${PROJECT_SOURCE_DIR}/examples/Point_set_skeletonization/data/tripod.xyz
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_consume.cmake)
+endif()
+
+# As a subproject (add_subdirectory), the package gives its library target only.
+add_test(NAME package_as_subproject
+         COMMAND ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/subproject -B ${CMAKE_CURRENT_BINARY_DIR}/subproject
+                 -DPSS_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DCGAL_DIR=${CGAL_DIR} -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
+                 -DCMAKE_DISABLE_FIND_PACKAGE_Catch2=ON -DCMAKE_DISABLE_FIND_PACKAGE_Doxygen=ON)

@@ -436,7 +436,7 @@ public:
 
 private:
   typedef internal::Vec3 Vec3;
-  CGAL_static_assertion_msg((std::is_same<typename GT::FT, double>::value), "the traits' FT must be double");
+  static_assert((std::is_same<typename GT::FT, double>::value), "the traits' FT must be double");
 
   double inscribed_radius(const Vec3& q) const
   {
