@@ -156,7 +156,10 @@ public:
   void set_options(const Parameters& options) { reset(); m_options = options; }
 
   /// sets the progress callback; it is called between and inside stages with the fraction
-  /// done, and returning `false` cancels the run.
+  /// done, and returning `false` cancels the run. With a parallel tag, CGAL's normal
+  /// estimation calls it from a thread of its own, which may overlap calls from the caller's
+  /// thread, and may ignore its last answer: the callback must be thread-safe, and a
+  /// cancellation is then honoured at the end of that stage.
   void set_callback(const Callback& callback) { m_callback = callback; }
 
   /// uses the given oriented normals instead of estimating them (Section 4.2 (a) is skipped,
