@@ -58,6 +58,8 @@ PSS_ENUM_NAMES(Region_growing_stop, {"Spacing", PSS::Region_growing_stop::Spacin
                {"Density", PSS::Region_growing_stop::Density})
 PSS_ENUM_NAMES(Pruning_rule, {"Terminal_branches", PSS::Pruning_rule::Terminal_branches},
                {"Paper", PSS::Pruning_rule::Paper})
+PSS_ENUM_NAMES(Skeleton_method, {"Automatic", PSS::Skeleton_method::Automatic},
+               {"Feature_points", PSS::Skeleton_method::Feature_points}, {"Level_sets", PSS::Skeleton_method::Level_sets})
 #undef PSS_ENUM_NAMES
 
 std::string type_name(py::handle value) { return py::str(py::type::handle_of(value).attr("__name__")); }
@@ -196,6 +198,7 @@ const std::vector<Setting>& settings()
     value_setting<std::size_t>("min_regions_per_pass", &P::min_regions_per_pass, &P::min_regions_per_pass),
     enum_setting<PSS::Pruning_rule>("pruning_rule", &P::pruning_rule, &P::pruning_rule),
     value_setting<bool>("prune_needs_junction", &P::prune_needs_junction, &P::prune_needs_junction),
+    enum_setting<PSS::Skeleton_method>("skeleton_method", &P::skeleton_method, &P::skeleton_method),
     value_setting<bool>("close_loops", &P::close_loops, &P::close_loops),
     value_setting<bool>("surface_fallback", &P::surface_fallback, &P::surface_fallback),
     value_setting<double>("loop_distance_factor", &P::loop_distance_factor, &P::loop_distance_factor),
@@ -391,6 +394,11 @@ py::dict statistics_dict(const PSS::Statistics& st)
   d["thin_part_warning"] = st.thin_part_warning;
   d["surface_fallback"] = st.surface_fallback;
   d["centroids"] = st.centroids;
+  d["level_sets"] = st.level_sets;
+  d["level_set_pieces"] = st.level_set_pieces;
+  d["level_set_cycles"] = st.level_set_cycles;
+  d["level_set_cycles_removed"] = st.level_set_cycles_removed;
+  d["level_set_spurs"] = st.level_set_spurs;
   d["spectral_clusters"] = st.spectral_clusters;
   d["groups"] = st.groups;
   d["spectral_subsampled"] = st.spectral_subsampled;
@@ -414,7 +422,8 @@ py::dict statistics_dict(const PSS::Statistics& st)
     warnings.append("the shape has thin or flat parts, or is an open scan (" + std::to_string(st.thin_pairs) +
                     " pairs shorter than 3 point spacings, " + std::to_string(st.pairs_without_relevant_point) +
                     " of " + std::to_string(st.feature_points) +
-                    " feature points without an opposite side): the skeleton is unreliable there");
+                    " feature points without an opposite side)" +
+                    (st.level_sets ? ": the skeleton was made from level sets" : ": the skeleton is unreliable there"));
   if(st.surface_fallback)
     warnings.append("no cross-section centroid: the skeleton joins the means of the points around the feature "
                     "points, it spans the thin part rather than following its cross-sections");

@@ -113,9 +113,16 @@ std::string describe(const PSS::Statistics& s)
     << s.pairs_rejected_outside << "/" << s.pairs_rejected_ball
     << ", centroids " << s.centroids << ", K " << s.spectral_clusters << ", groups " << s.groups
     << ", skeletal points " << s.skeletal_points << " (" << s.skeletal_points_outside << " outside), pruned " << s.pruned_branches << ", merged junctions "
-    << s.merged_junctions << ", loops added " << s.loops_added << "; stages:";
+    << s.merged_junctions << ", loops added " << s.loops_added << (s.thin_part_warning ? ", thin parts" : "") << "; stages:";
   for(const auto& t : s.stage_seconds) o << ' ' << t.first << ' ' << fixed(t.second, 2);
   return o.str();
+}
+
+// the settings of every run of ours (--method chooses the skeleton method)
+PSS::Parameters& our_parameters()
+{
+  static PSS::Parameters parameters;
+  return parameters;
 }
 
 Our_run run_ours(const Points& points)
@@ -126,6 +133,7 @@ Our_run run_ours(const Points& points)
   try
   {
     Skeletonization skeletonization(points);
+    skeletonization.set_options(our_parameters());
     try
     {
       run.ok = skeletonization(run.skeleton);
@@ -174,6 +182,12 @@ Options parse_options(int argc, char** argv)
     if(a == "--no-shapes") options.shapes = false;
     else if(a == "--no-models") options.models = false;
     else if(a == "--points" && i + 1 < argc) options.number_of_points = std::size_t(std::atol(argv[++i]));
+    else if(a == "--method" && i + 1 < argc)
+    {
+      const std::string m = argv[++i];
+      if(m != "level-sets" && m != "feature-points") { std::cerr << "--method: level-sets or feature-points\n"; std::exit(1); }
+      our_parameters().skeleton_method(m == "level-sets" ? PSS::Skeleton_method::Level_sets : PSS::Skeleton_method::Feature_points);
+    }
     else positional.push_back(a);
   }
   if(positional.size() > 0) options.data_folder = positional[0];

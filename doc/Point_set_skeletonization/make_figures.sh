@@ -71,6 +71,9 @@ figure elephant_with_holes "$shared/elephant-with-holes.off"
 figure man                 "$shared/man.off"
 figure eight               "$shared/eight.off"
 figure kitten              "$shared/kitten.xyz"
+# Raw scans with thin parts, skeletonized from level sets.
+figure tree_lille_2        "$shared/raw/tree_lille_2.xyz"
+figure corn_plant          "$shared/raw/corn_plant.xyz"
 
 # The picture of the package overview: the front view of the tripod (the first panel of
 # the SVG, at x = y = 10 px, 320 x 344 px).

@@ -198,6 +198,9 @@ std::vector<Setting> settings()
          d.pruning_rule(), [](PSS::Parameters& p, PSS::Pruning_rule v) { p.pruning_rule(v); });
   flag("prune-needs-junction", "prune only branches that end at a junction", d.prune_needs_junction(),
        [](PSS::Parameters& p, bool v) { p.prune_needs_junction(v); });
+  choice("skeleton-method", "how the skeleton is made: the paper's feature points, level sets of geodesic distance (thin parts, one-sided scans), or automatic: level sets where the paper's pairing fails",
+         std::map<std::string, PSS::Skeleton_method>{{"automatic", PSS::Skeleton_method::Automatic}, {"feature-points", PSS::Skeleton_method::Feature_points}, {"level-sets", PSS::Skeleton_method::Level_sets}},
+         d.skeleton_method(), [](PSS::Parameters& p, PSS::Skeleton_method v) { p.skeleton_method(v); });
   flag("close-loops", "form loops, Sec. 6.4", d.close_loops(), [](PSS::Parameters& p, bool v) { p.close_loops(v); });
   flag("surface-fallback", "a thin or open shape without any centroid still gets a skeleton (the means of the points around the feature points)",
        d.surface_fallback(), [](PSS::Parameters& p, bool v) { p.surface_fallback(v); });
@@ -267,6 +270,9 @@ void print_statistics(const PSS::Statistics& st)
             << ", skewed " << st.pairs_rejected_skewed << ", outside " << st.pairs_rejected_outside
             << ", ball " << st.pairs_rejected_ball << "\n"
             << "centroids " << st.centroids << "\n"
+            << (st.level_sets ? "level sets: pieces " + std::to_string(st.level_set_pieces) + ", cycles kept " +
+                                std::to_string(st.level_set_cycles) + ", removed " + std::to_string(st.level_set_cycles_removed) +
+                                ", spurs removed " + std::to_string(st.level_set_spurs) + "\n" : std::string())
             << "spectral clusters K = " << st.spectral_clusters << ", groups " << st.groups
             << (st.spectral_subsampled ? " (subsampled)" : "") << ", skeletal points " << st.skeletal_points << "\n"
             << "graph: pruned branches " << st.pruned_branches << ", merged junctions " << st.merged_junctions
@@ -382,7 +388,8 @@ int main(int argc, char** argv)
   if(st.thin_part_warning)
     std::cerr << "warning: the shape has thin or flat parts, or is an open scan (" << st.thin_pairs
               << " pairs shorter than 3 point spacings, " << st.pairs_without_relevant_point << " of "
-              << st.feature_points << " feature points without an opposite side): the skeleton is unreliable there"
+              << st.feature_points << " feature points without an opposite side)"
+              << (st.level_sets ? ": the skeleton was made from level sets" : ": the skeleton is unreliable there")
               << std::endl;
   if(st.surface_fallback)
     std::cerr << "warning: no cross-section centroid: the skeleton joins the means of the points around the feature "

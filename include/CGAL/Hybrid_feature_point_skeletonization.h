@@ -43,6 +43,7 @@
 #include <CGAL/Point_set_skeletonization/internal/objects.h>
 #include <CGAL/Point_set_skeletonization/internal/inside_test.h>
 #include <CGAL/Point_set_skeletonization/internal/correspondence.h>
+#include <CGAL/Point_set_skeletonization/internal/level_set_skeleton.h>
 
 #include <CGAL/Default.h>
 #include <CGAL/Iterator_range.h>
@@ -368,6 +369,16 @@ public:
     m_stats.pairs_rejected_ball = m_shift.rejected_ball;
     m_stats.pairs_rejected_skewed = m_shift.rejected_skewed;
     m_stats.pairs_rejected_outside = m_shift.rejected_outside;
+    m_stats.centroids = m_shift.centroids.size();
+    // Automatic: where the pairing failed on most of the surface, the level sets make the skeleton
+    m_stats.level_sets = m_options.skeleton_method() == Point_set_skeletonization::Skeleton_method::Automatic &&
+      (m_stats.thin_part_warning ||
+       double(m_shift.centroids.size()) < psi::automatic_centroid_yield * double(m_features.indices.size()));
+    if(m_stats.level_sets)
+    {
+      end_stage(Stage_centroids, 0.75);
+      return;
+    }
     m_surface_fallback = m_options.surface_fallback() && m_shift.centroids.empty() && m_stats.thin_part_warning;
     if(m_surface_fallback)
       m_shift = psi::ball_mean_centroids<ConcurrencyTag>(*m_search, m_positions, m_features.indices, normals,
@@ -388,6 +399,7 @@ public:
   {
     if(m_stage >= Stage_clusters) return;
     shift_feature_points();
+    if(m_stats.level_sets) { m_stage = Stage_clusters; return; }
     begin_stage("clustering");
     const std::vector<Point_set_skeletonization::internal::Centroid>& centroids = m_shift.centroids;
     std::vector<Vec3> positions, normals;
@@ -422,7 +434,13 @@ public:
   void build_skeleton_graph()
   {
     if(m_stage >= Stage_graph) return;
-    cluster_centroids();
+    if(m_options.skeleton_method() != Point_set_skeletonization::Skeleton_method::Level_sets)
+      cluster_centroids();   // Level_sets needs none of the paper's stages
+    if(m_options.skeleton_method() == Point_set_skeletonization::Skeleton_method::Level_sets || m_stats.level_sets)
+    {
+      build_level_set_skeleton();
+      return;
+    }
     begin_stage("graph");
     // A skeletal point outside the shape (the mean of centroids of two parts that pass close
     // to each other) would pull the tree through the air: it is left out.
@@ -473,7 +491,8 @@ public:
     m_stats.merged_junctions = Point_set_skeletonization::internal::merge_junctions(m_graph);
     m_stats.loops_added = 0;
     const Point_set_skeletonization::internal::Inside_test<Geom_traits> test = inside_test();
-    if(m_options.close_loops() && !m_surface_fallback)  // no inside test to guard a loop
+    // no inside test to guard a loop; level sets have their cycles from the surface
+    if(m_options.close_loops() && !m_surface_fallback && !level_sets())
       m_stats.loops_added = Point_set_skeletonization::internal::close_loops(
         m_graph, m_options.number_of_neighbors(), m_options.loop_distance_factor(), m_options.expected_genus(),
         [&test](const Vec3& a, const Vec3& b) { return test.segment_is_inside(a, b); });
@@ -508,7 +527,8 @@ public:
     fill_missing_radii(skeleton);
 
     // every input point, through its distinct point, to one vertex
-    const std::vector<std::size_t> vertex_of_point = psi::assign_points_to_vertices(
+    const std::vector<std::size_t> vertex_of_point = level_sets() ? band_vertices(old_to_new, vertex_positions)
+      : psi::assign_points_to_vertices(
       m_positions, m_neighbors, m_shift.centroids,
       psi::vertices_of_centroids(m_shift.centroids.size(), m_skeletal_points, m_graph_vertex_of_skeletal_point, old_to_new),
       vertex_positions);
@@ -633,6 +653,46 @@ private:
   {
     return Point_set_skeletonization::internal::Inside_test<Geom_traits>(
       *m_search, m_positions, candidate_normals(), m_stats.average_spacing, m_traits);
+  }
+
+  bool level_sets() const { return m_stats.level_sets; }
+
+  void build_level_set_skeleton()
+  {
+    namespace psi = Point_set_skeletonization::internal;
+    prepare_input();
+    m_stats.level_sets = true;
+    begin_stage("level sets");
+    psi::Level_set_statistics stats;
+    m_graph = psi::level_set_skeleton(m_positions, m_neighbors, m_spacing, m_stats.average_spacing,
+                                      psi::Level_set_settings(m_options, m_options.skeleton_method() == Point_set_skeletonization::Skeleton_method::Automatic),
+                                      m_band_vertex, stats);
+    m_stats.objects = stats.objects;
+    m_stats.level_set_pieces = stats.pieces;
+    m_stats.level_set_cycles = stats.cycles_kept;
+    m_stats.level_set_cycles_removed = stats.cycles_removed;
+    m_stats.level_set_spurs = stats.spurs_removed;
+    if(m_graph.number_of_live_vertices() == 0)
+      throw Point_set_skeletonization::Invalid_input(Point_set_skeletonization::Invalid_input::No_skeleton,
+                                                     "no object has enough points for a skeleton");
+    end_stage(Stage_graph, 0.88);
+  }
+
+  // the vertex of each distinct point: its band's, or for the points of objects too small for a
+  // skeleton, the nearest vertex
+  std::vector<std::size_t> band_vertices(const std::vector<std::size_t>& old_to_new,
+                                         const std::vector<Vec3>& vertex_positions) const
+  {
+    namespace psi = Point_set_skeletonization::internal;
+    std::vector<std::size_t> vertex(m_positions.size(), psi::no_index);
+    std::unique_ptr<psi::Position_search> search;
+    for(std::size_t i = 0; i < m_positions.size(); ++i)
+    {
+      if(m_band_vertex[i] != psi::no_index) { vertex[i] = old_to_new[m_band_vertex[i]]; continue; }
+      if(!search) search.reset(new psi::Position_search(vertex_positions));
+      vertex[i] = search->nearest(m_positions[i]);
+    }
+    return vertex;
   }
 
   // Thin parts show either as short chords or, thinner than the reach of the orientation
@@ -783,6 +843,7 @@ private:
   std::vector<Point_set_skeletonization::internal::Skeletal_point> m_skeletal_points;
   std::vector<std::size_t> m_graph_vertex_of_skeletal_point;   // no_index: left out
   Point_set_skeletonization::internal::Skeleton_graph m_graph;
+  std::vector<std::size_t> m_band_vertex;   // level sets: the graph vertex of each distinct point
 };
 
 } // namespace CGAL

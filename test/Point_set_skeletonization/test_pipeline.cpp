@@ -296,12 +296,37 @@ TEST_CASE("Several objects: a hand beside a torus, each with its own skeleton", 
   check_skeleton_invariants(run.skeleton, run.points.size(), 2);
 }
 
-TEST_CASE("A thin plate: the thin-part warning and a connected skeleton inside the plate", "[skeleton][thin]")
+TEST_CASE("A thin plate: the thin-part warning and level sets give a curve across it where the paper's stages give a net", "[skeleton][thin]")
 {
   // 8 x 8 x 0.3 at 15 000 points: the plate is about 3 spacings thick, thinner than the reach
   // of the MST orientation, so both faces get normals of one sign and no chord crosses it
   const double a = 8, c = 0.3;
-  const Run run(to_points(box_surface(15000, a, a, c).points));
+  const Points plate = to_points(box_surface(15000, a, a, c).points);
+  {
+    const Run run(plate);
+    const PSS::Statistics& st = run.skeletonization->statistics();
+    CHECK(st.thin_part_warning);
+    CHECK(st.level_sets);
+    CHECK_FALSE(st.surface_fallback);
+    check_skeleton_invariants(run.skeleton, run.points.size(), 1);
+    CHECK(run.topology.cycles == 0);
+    // a few curves from corner to corner (not yet the single medial curve), where the
+    // fallback below spreads hundreds of vertices over the plate
+    CHECK(run.topology.vertices <= 60);
+    double largest_offset = 0, extent = 0;
+    for(auto v : CGAL::make_range(boost::vertices(run.skeleton)))
+    {
+      const K::Point_3& p = run.skeleton[v].point;
+      largest_offset = (std::max)(largest_offset, std::abs(p.z() - 0.5 * c));
+      for(auto w : CGAL::make_range(boost::vertices(run.skeleton)))
+        extent = (std::max)(extent, std::sqrt(CGAL::squared_distance(p, run.skeleton[w].point)));
+    }
+    CHECK(largest_offset <= 0.5 * c * (1 + 1e-9));   // between the faces
+    CHECK(extent >= a);   // from corner to corner, or across
+  }
+
+  // the paper's stages with the surface fallback: a graph over the plate
+  const Run run(plate, PSS::Parameters().skeleton_method(PSS::Skeleton_method::Feature_points));
   const PSS::Statistics& st = run.skeletonization->statistics();
   CHECK(st.thin_part_warning);
   CHECK(st.surface_fallback);
@@ -323,7 +348,7 @@ TEST_CASE("A thin plate: the thin-part warning and a connected skeleton inside t
   // without the fallback (and in paper mode), the paper's answer: no skeleton
   Points points = run.points;
   Skeletonization plain(points);
-  plain.set_options(PSS::Parameters().surface_fallback(false));
+  plain.set_options(PSS::Parameters().surface_fallback(false).skeleton_method(PSS::Skeleton_method::Feature_points));
   Skeleton skeleton;
   try
   {
@@ -339,7 +364,7 @@ TEST_CASE("A thin plate: the thin-part warning and a connected skeleton inside t
   CHECK(boost::num_vertices(skeleton) == 0);
 }
 
-TEST_CASE("A single-view scan (hippo1.ply): the thin-part warning and one tree per object", "[skeleton][thin][real]")
+TEST_CASE("A single-view scan (hippo1.ply): the thin-part warning and level sets give one tree per object", "[skeleton][thin][real]")
 {
   // a scanned hippo seen from one side: a height field in five pieces (the legs are cut off
   // by occlusion), no opposite side anywhere
@@ -349,7 +374,8 @@ TEST_CASE("A single-view scan (hippo1.ply): the thin-part warning and one tree p
   const Run run(points);
   const PSS::Statistics& st = run.skeletonization->statistics();
   CHECK(st.thin_part_warning);
-  CHECK(st.surface_fallback);
+  CHECK(st.level_sets);
+  CHECK_FALSE(st.surface_fallback);
   CHECK(st.objects == 5);
   CHECK(run.topology.components == 5);
   CHECK(run.topology.cycles == 0);
@@ -593,4 +619,149 @@ TEST_CASE("A callback returning false cancels and leaves the skeleton empty", "[
   CHECK_FALSE(sk(skeleton));
   CHECK(boost::num_vertices(skeleton) == 0);
   CHECK(calls > 0);
+}
+
+namespace {
+
+// A tube of radius r along z, z in [0, length], seen from one side only: the points of the
+// half facing +x, as a single scan gives them.
+Points one_sided_tube(std::size_t n, double r, double length)
+{
+  CGAL::Random rng(11);
+  Points points;
+  while(points.size() < n)
+  {
+    const double t = rng.get_double(-0.5 * pi, 0.5 * pi), z = rng.get_double(0, length);
+    points.emplace_back(r * std::cos(t), r * std::sin(t), z);
+  }
+  return points;
+}
+
+// the median radius of the vertices, and the median and largest distances to the z axis of
+// the vertices farther than r from the ends
+struct Tube_fit { double radius, median_offset, largest_offset; };
+Tube_fit tube_fit(const Skeleton& skeleton, double r, double length)
+{
+  std::vector<double> radii, offsets;
+  for(auto v : CGAL::make_range(boost::vertices(skeleton)))
+  {
+    const K::Point_3& p = skeleton[v].point;
+    radii.push_back(skeleton[v].radius);
+    if(p.z() > r && p.z() < length - r) offsets.push_back(std::hypot(p.x(), p.y()));
+  }
+  std::sort(radii.begin(), radii.end());
+  std::sort(offsets.begin(), offsets.end());
+  return {radii[radii.size() / 2], offsets[offsets.size() / 2], offsets.back()};
+}
+
+} // namespace
+
+TEST_CASE("Level sets: a Y of tubes two spacings thick, found by the automatic method", "[skeleton][thin][level sets]")
+{
+  // arms of radius 1 and length 12 at about 1 000 points: the radius is about two spacings
+  const std::vector<Capsule> arms = y_arms(1, 12, 12, 12);
+  const Run run(to_points(capsule_union(arms, 1000).points));
+  const PSS::Statistics& st = run.skeletonization->statistics();
+  INFO("average spacing " << st.average_spacing);
+  CHECK(st.average_spacing >= 0.35);
+  CHECK(st.level_sets);
+  check_skeleton_invariants(run.skeleton, run.points.size(), 1);
+  CHECK(run.topology.endpoints == 3);
+  CHECK(run.topology.junctions == 1);
+  CHECK(run.topology.cycles == 0);
+  // near the axes: the junction is placed where the slices split, past the centre
+  CHECK(run.axis_distance(arms, 1).second <= 1.5);
+  CHECK(run.axis_distance(arms, 1).first <= 0.35);
+}
+
+TEST_CASE("Level sets: a tube seen from one side gets its axis and its radius from the circle fits", "[skeleton][thin][level sets]")
+{
+  const double r = 1, length = 20;
+  const Run half(one_sided_tube(3000, r, length), PSS::Parameters().skeleton_method(PSS::Skeleton_method::Level_sets));
+  CHECK(half.skeletonization->statistics().level_sets);
+  CHECK(half.topology.components == 1);
+  CHECK(half.topology.endpoints == 2);
+  CHECK(half.topology.junctions == 0);
+  const Tube_fit one_side = tube_fit(half.skeleton, r, length);
+  CHECK(std::abs(one_side.radius - r) <= 0.2 * r);
+  // on the axis (the centroid of a half ring is 0.64 r off it); a slice whose half ring
+  // splits in two puts a vertex off the axis, but inside the tube
+  CHECK(one_side.median_offset <= 0.1 * r);
+  CHECK(one_side.largest_offset < r);
+
+  const Run full(to_points(open_cylinder(6000, r, length).points),
+                 PSS::Parameters().skeleton_method(PSS::Skeleton_method::Level_sets));
+  const Tube_fit all_round = tube_fit(full.skeleton, r, length);
+  CHECK(full.topology.endpoints == 2);
+  CHECK(std::abs(all_round.radius - r) <= 0.2 * r);
+  CHECK(all_round.median_offset <= 0.1 * r);
+  CHECK(all_round.largest_offset <= 0.3 * r);
+}
+
+TEST_CASE("Level sets: a flat strip (a leaf) gives one curve along its middle", "[skeleton][thin][level sets]")
+{
+  const double length = 40, width = 4;
+  CGAL::Random rng(12);
+  Points points;
+  // bent along its length, as a leaf is (an exactly planar cloud is refused as degenerate)
+  for(int i = 0; i < 4000; ++i)
+  {
+    const double x = rng.get_double(0, length);
+    points.emplace_back(x, rng.get_double(0, width), 0.1 * length * std::sin(pi * x / length));
+  }
+  const Run run(points);
+  CHECK(run.skeletonization->statistics().level_sets);
+  check_skeleton_invariants(run.skeleton, points.size(), 1);
+  CHECK(run.topology.endpoints == 2);
+  CHECK(run.topology.junctions == 0);
+  double lo = length, hi = 0;
+  std::vector<double> offsets;
+  for(auto v : CGAL::make_range(boost::vertices(run.skeleton)))
+  {
+    const K::Point_3& p = run.skeleton[v].point;
+    lo = (std::min)(lo, p.x());
+    hi = (std::max)(hi, p.x());
+    if(p.x() > width && p.x() < length - width) offsets.push_back(std::abs(p.y() - 0.5 * width));
+  }
+  std::sort(offsets.begin(), offsets.end());
+  CHECK(hi - lo >= length - 2 * width);
+  // along the middle (the curve wavers where a strip across the leaf splits)
+  CHECK(offsets[offsets.size() / 2] <= 0.1 * width);
+}
+
+TEST_CASE("Level sets: cycles around the handles of a torus and of a solid of genus 2 and none on a stick human", "[skeleton][level sets]")
+{
+  const PSS::Parameters level_sets = PSS::Parameters().skeleton_method(PSS::Skeleton_method::Level_sets);
+  const Run ring(to_points(torus(20000, 3, 1).points), level_sets);
+  CHECK(ring.topology.components == 1);
+  CHECK(ring.topology.cycles == 1);
+  const Run two(to_points(double_torus(20000, 3, 1).points), level_sets);
+  CHECK(two.topology.components == 1);
+  CHECK(two.topology.cycles == 2);
+  // (its shoulders get a stub: on closed thick shapes the automatic method keeps the paper's skeleton)
+  const Run human(to_points(capsule_union(stick_human(), 20000).points), level_sets);
+  CHECK(human.topology.cycles == 0);
+  CHECK(human.topology.components == 1);
+  // the automatic method forms the cycles of the level sets only when the genus is given
+  const PSS::Parameters automatic_genus_1 = PSS::Parameters().expected_genus(1);
+  CHECK(PSS::internal::Level_set_settings(automatic_genus_1, true).form_cycles);
+  CHECK(PSS::internal::Level_set_settings(automatic_genus_1, true).max_cycles == 1);
+  CHECK_FALSE(PSS::internal::Level_set_settings(PSS::Parameters(), true).form_cycles);
+  CHECK(PSS::internal::Level_set_settings(PSS::Parameters(), false).form_cycles);
+}
+
+TEST_CASE("Automatic method: a closed thick shape keeps the paper's skeleton and paper mode never takes the level sets", "[skeleton][level sets]")
+{
+  const Points points = to_points(capped_cylinder(10000, 1, 8).points);
+  const Run automatic(points);
+  CHECK_FALSE(automatic.skeletonization->statistics().level_sets);
+  const Run feature_points(points, PSS::Parameters().skeleton_method(PSS::Skeleton_method::Feature_points));
+  CHECK(test_support::topology(automatic.skeleton).vertices == test_support::topology(feature_points.skeleton).vertices);
+  CHECK(boost::num_edges(automatic.skeleton) == boost::num_edges(feature_points.skeleton));
+  const Points strip = one_sided_tube(3000, 1, 20);
+  Skeletonization paper(strip);
+  paper.set_options(PSS::Parameters::paper_mode());
+  Skeleton skeleton;
+  try { paper(skeleton); } catch(const PSS::Invalid_input&) {}
+  CHECK_FALSE(paper.statistics().level_sets);
 }

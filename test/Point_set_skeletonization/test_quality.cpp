@@ -7,6 +7,7 @@
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Hybrid_feature_point_skeletonization.h>
 #include <CGAL/Point_set_skeletonization/centredness.h>
+#include <CGAL/Point_set_skeletonization/coverage.h>
 #include <CGAL/property_map.h>
 
 #include <catch2/catch.hpp>
@@ -277,6 +278,33 @@ TEST_CASE("Centredness: a closed circle on a torus, and Simple_cartesian", "[qua
 // ---------------------------------------------------------------------------------------------
 // Ground-truth shapes
 // ---------------------------------------------------------------------------------------------
+
+TEST_CASE("Coverage and reach: the whole axis of a cylinder and half of it and nothing", "[quality][coverage]")
+{
+  const double r = 1, length = 10;
+  const Shape shape = GT_shapes::capped_cylinder<K>(r, length);
+  const Sample sample = GT_shapes::sample_surface(shape, 20000, 3);
+  const double diagonal = std::sqrt(length * length + 8 * r * r);
+  // the curve skeleton, the axis one radius away from the caps: a lateral point's nearest
+  // sample (its foot on the axis) is r from the wall, a point near a cap is at most sqrt(2) r
+  // from the end of the axis, whose local radius is r: all are covered
+  const PSS::Skeleton_coverage whole = PSS::skeleton_coverage(sample.points, CGAL::Identity_property_map<Point>(),
+    polyline_skeleton({segment_points(Point(0, 0, r), Point(0, 0, length - r), 4)}));
+  CHECK(whole.coverage >= 0.99);
+  CHECK(whole.reach >= 0.99 * r / diagonal);
+  CHECK(whole.reach <= 1.42 * r / diagonal);
+  CHECK(whole.samples > 4);
+  // half the axis: the points up to sqrt(3) r beyond its end are covered (66% of the area),
+  // and the farthest 5% (the far cap) are about half the length away
+  const PSS::Skeleton_coverage half = PSS::skeleton_coverage(sample.points, CGAL::Identity_property_map<Point>(),
+    polyline_skeleton({segment_points(Point(0, 0, r), Point(0, 0, 0.5 * length), 4)}));
+  CHECK(half.coverage <= 0.7);
+  CHECK(half.coverage >= 0.6);
+  CHECK(half.reach >= 0.8 * 0.5 * length / diagonal);
+  const PSS::Skeleton_coverage none = PSS::skeleton_coverage(sample.points, CGAL::Identity_property_map<Point>(), Skeleton());
+  CHECK(none.coverage == 0);
+  CHECK(std::isinf(none.reach));
+}
 
 TEST_CASE("Ground truth: samples lie on the boundary of the union, normals point outwards", "[quality][ground_truth]")
 {

@@ -99,6 +99,14 @@ enum class Pruning_rule {
 };
 
 /// \ingroup PkgPointSetSkeletonizationRef
+/// \brief how the skeletal points and their graph are made.
+enum class Skeleton_method {
+  Automatic,      ///< the paper's feature points, or the level sets where the paper's pairing fails (`Statistics::level_sets`; default)
+  Feature_points, ///< the paper: cross-section centroids of feature point pairs, clustered, joined by a spanning tree (Sections 4-6)
+  Level_sets      ///< the pieces of slices of geodesic distance on the points' neighbourhood graph, joined where their pieces touch; for thin parts (branches, leaves) and one-sided scans
+};
+
+/// \ingroup PkgPointSetSkeletonizationRef
 /// \brief the algorithm settings of `Hybrid_feature_point_skeletonization`.
 ///
 /// Each getter returns the value, and the setter of the same name sets it and returns
@@ -358,6 +366,16 @@ public:
   /// sets `prune_needs_junction()` and returns `*this`.
   Parameters& prune_needs_junction(bool v) { m_prune_needs_junction = v; return *this; }
 
+  /// how the skeleton is made: from the paper's feature points, or from level sets of the
+  /// geodesic distance on the points (pruning, junction merging and smoothing follow in both).
+  /// `Automatic` runs the paper's stages up to the centroids and takes the level sets when the
+  /// pairing failed: the thin-part warning, or fewer than 5% of the feature points giving a
+  /// centroid (thin branches, one-sided scans, strong noise). Not in the paper.
+  /// %Default: `Skeleton_method::Automatic` (`Feature_points` in `paper_mode()`).
+  Point_set_skeletonization::Skeleton_method skeleton_method() const { return m_method; }
+  /// sets `skeleton_method()` and returns `*this`.
+  Parameters& skeleton_method(Point_set_skeletonization::Skeleton_method v) { m_method = v; return *this; }
+
   /// whether loops are formed (Section 6.4).
   /// %Default: `true`.
   bool close_loops() const { return m_close_loops; }
@@ -470,7 +488,8 @@ public:
      .region_growing_stop(Point_set_skeletonization::Region_growing_stop::Density)
      .pruning_rule(Point_set_skeletonization::Pruning_rule::Paper)
      .prune_needs_junction(false)
-     .surface_fallback(false);
+     .surface_fallback(false)
+     .skeleton_method(Point_set_skeletonization::Skeleton_method::Feature_points);
     return p;
   }
 
@@ -506,6 +525,7 @@ private:
   double m_spacing_factor = 0.5;
   Point_set_skeletonization::Pruning_rule m_pruning_rule = Point_set_skeletonization::Pruning_rule::Terminal_branches;
   bool m_prune_needs_junction = true;
+  Point_set_skeletonization::Skeleton_method m_method = Point_set_skeletonization::Skeleton_method::Automatic;
   bool m_close_loops = true;
   bool m_surface_fallback = true;
   double m_loop_factor = 2;

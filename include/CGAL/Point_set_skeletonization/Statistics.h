@@ -67,6 +67,17 @@ struct Statistics
   std::size_t centroids = 0;             ///< cross-section centroids
   /// @}
 
+  /// \name Level sets (not in the paper)
+  /// @{
+  /// the skeleton was made from level sets (`Skeleton_method::Level_sets`, or `Automatic`
+  /// after the paper's pairing failed) rather than from the centroids
+  bool level_sets = false;
+  std::size_t level_set_pieces = 0;      ///< connected pieces of the slices, after merging ring fragments
+  std::size_t level_set_cycles = 0;      ///< cycles kept: long, strong and spanning a range of the geodesic distance
+  std::size_t level_set_cycles_removed = 0; ///< cycles of the pieces' adjacency left out: round a tube, weak contacts
+  std::size_t level_set_spurs = 0;       ///< terminal chains shorter than twice the radius of their junction, removed
+  /// @}
+
   /// \name Clustering (Section 5)
   /// @{
   std::size_t spectral_clusters = 0;     ///< K, from the eigengap

@@ -54,6 +54,11 @@ constexpr double unpaired_feature_share = 0.5;
 /// orientation cannot resolve (about 3 spacings thick with the default neighbourhood)
 constexpr double surface_fallback_radius_factor = 4;
 
+// Skeleton_method::Automatic: below this share of feature points with a centroid, the pairing
+// failed on most of the surface (measured: at most 4.7% on the one-sided, 1%-noise and thin
+// test shapes where the level sets do better, at least 8% on the clean ones)
+constexpr double automatic_centroid_yield = 0.05;
+
 // Clustering
 
 /// two centroids of one spectral cluster are in one group when closer than this many times
