@@ -69,9 +69,7 @@ struct Statistics
 
   /// \name Level sets (not in the paper)
   /// @{
-  /// the skeleton was made from level sets (`Skeleton_method::Level_sets`, or `Automatic`
-  /// after the paper's pairing failed) rather than from the centroids
-  bool level_sets = false;
+  bool level_sets = false;               ///< the skeleton was made from level sets (with `Skeleton_method::Level_sets`, or with `Automatic` after the paper's pairing failed), not from the centroids
   std::size_t level_set_pieces = 0;      ///< connected pieces of the slices, after merging ring fragments
   std::size_t level_set_cycles = 0;      ///< cycles kept: long, strong and spanning a range of the geodesic distance
   std::size_t level_set_cycles_removed = 0; ///< cycles of the pieces' adjacency left out: round a tube, weak contacts

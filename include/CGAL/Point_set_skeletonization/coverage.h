@@ -18,6 +18,7 @@
 #include <CGAL/Point_set_skeletonization/internal/Neighbor_search.h>
 #include <CGAL/Point_set_skeletonization/internal/conversions.h>
 
+#include <CGAL/Iterator_range.h>
 #include <CGAL/property_map.h>
 
 #include <algorithm>
