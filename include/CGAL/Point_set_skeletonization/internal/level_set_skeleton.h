@@ -265,16 +265,9 @@ inline void slice_pieces(const Surface_graph& g, const std::vector<long long>& s
     for(std::size_t e = g.offsets[i]; e < g.offsets[i + 1]; ++e)
       if(slice[i] >= 0 && slice[i] == slice[g.targets[e]]) same_piece.unite(i, g.targets[e]);
   piece.assign(n, no_index);
-  piece_points.clear();
-  std::vector<std::size_t> index(n, no_index);
-  for(std::size_t i = 0; i < n; ++i)
-  {
-    if(slice[i] < 0) continue;
-    const std::size_t r = same_piece.find(i);
-    if(index[r] == no_index) { index[r] = piece_points.size(); piece_points.emplace_back(); }
-    piece[i] = index[r];
-    piece_points[index[r]].push_back(i);
-  }
+  for(std::size_t i = 0; i < n; ++i) if(slice[i] >= 0) piece[i] = i;
+  piece_points.assign(n, std::vector<std::size_t>());
+  renumber_pieces(same_piece, piece, piece_points);
 }
 
 /// merges the fragments of rings into the adjacent piece they share the most edges with: a
@@ -438,16 +431,10 @@ inline Skeleton_graph level_set_skeleton(const std::vector<Vec3>& positions, con
   Disjoint_sets objects(n);
   for(std::size_t i = 0; i < n; ++i)
     for(std::size_t e = g.offsets[i]; e < g.offsets[i + 1]; ++e) objects.unite(i, g.targets[e]);
-  std::vector<std::vector<std::size_t> > members_of_object;
-  {
-    std::vector<std::size_t> index(n, no_index);
-    for(std::size_t i = 0; i < n; ++i)
-    {
-      const std::size_t r = objects.find(i);
-      if(index[r] == no_index) { index[r] = members_of_object.size(); members_of_object.emplace_back(); }
-      members_of_object[index[r]].push_back(i);
-    }
-  }
+  std::vector<std::size_t> object_of_point(n);
+  std::iota(object_of_point.begin(), object_of_point.end(), std::size_t(0));
+  std::vector<std::vector<std::size_t> > members_of_object(n);
+  renumber_pieces(objects, object_of_point, members_of_object);
   std::vector<std::size_t> roots;
   for(const std::vector<std::size_t>& m : members_of_object)
   {
