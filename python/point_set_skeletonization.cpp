@@ -60,6 +60,8 @@ PSS_ENUM_NAMES(Pruning_rule, {"Terminal_branches", PSS::Pruning_rule::Terminal_b
                {"Paper", PSS::Pruning_rule::Paper})
 PSS_ENUM_NAMES(Skeleton_method, {"Automatic", PSS::Skeleton_method::Automatic},
                {"Feature_points", PSS::Skeleton_method::Feature_points}, {"Level_sets", PSS::Skeleton_method::Level_sets})
+PSS_ENUM_NAMES(Point_smoothing, {"Automatic", PSS::Point_smoothing::Automatic},
+               {"Always", PSS::Point_smoothing::Always}, {"Never", PSS::Point_smoothing::Never})
 #undef PSS_ENUM_NAMES
 
 std::string type_name(py::handle value) { return py::str(py::type::handle_of(value).attr("__name__")); }
@@ -204,6 +206,8 @@ const std::vector<Setting>& settings()
     value_setting<double>("loop_distance_factor", &P::loop_distance_factor, &P::loop_distance_factor),
     value_setting<int>("expected_genus", &P::expected_genus, &P::expected_genus),
     value_setting<std::size_t>("smoothing_passes", &P::smoothing_passes, &P::smoothing_passes),
+    value_setting<double>("outlier_ratio", &P::outlier_ratio, &P::outlier_ratio),
+    enum_setting<PSS::Point_smoothing>("point_smoothing", &P::point_smoothing, &P::point_smoothing),
     // as in the program: with fewer than 20 the input checks themselves would not be safe
     {"min_points",
      [](Parameters& p, py::handle v)
@@ -373,6 +377,9 @@ py::dict statistics_dict(const PSS::Statistics& st)
   d["input_points"] = st.input_points;
   d["merged_duplicates"] = st.merged_duplicates;
   d["average_spacing"] = st.average_spacing;
+  d["outliers"] = st.outliers;
+  d["noise_level"] = st.noise_level;
+  d["points_smoothed"] = st.points_smoothed;
   d["normals_from_input"] = st.normals_from_input;
   d["input_normals_reoriented"] = st.input_normals_reoriented;
   d["unoriented_normals"] = st.unoriented_normals;

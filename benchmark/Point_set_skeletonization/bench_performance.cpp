@@ -28,6 +28,7 @@
 #include <boost/graph/adjacency_list.hpp>
 
 #include <algorithm>
+#include <random>
 #include <array>
 #include <atomic>
 #include <chrono>
@@ -331,9 +332,28 @@ int run_mcf(Mesh& mesh)
 }
 
 // argv: self --internal-child-run <mesh> <points> <seq|par|mcf> <seed> <timeout>
+// `points` with Gaussian noise of standard deviation `fraction` times the box diagonal, each
+// coordinate drawn with sigma / sqrt(3) (fixed seed)
+std::vector<Point_3> with_noise(const std::vector<Point_3>& points, double fraction, unsigned seed)
+{
+  const CGAL::Bbox_3 box = CGAL::bbox_3(points.begin(), points.end());
+  const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                                    CGAL::square(box.zmax() - box.zmin()));
+  std::mt19937 rng(seed + 1);
+  std::normal_distribution<double> normal(0., fraction * diagonal / std::sqrt(3.));
+  std::vector<Point_3> out;
+  out.reserve(points.size());
+  for(const Point_3& p : points)
+  {
+    const double dx = normal(rng), dy = normal(rng), dz = normal(rng);
+    out.emplace_back(p.x() + dx, p.y() + dy, p.z() + dz);
+  }
+  return out;
+}
+
 int child_main(int argc, char** argv)
 {
-  if(argc < 8) { std::cout << "error bad child arguments\n"; return EXIT_FAILURE; }
+  if(argc < 9) { std::cout << "error bad child arguments\n"; return EXIT_FAILURE; }
   const std::string path = argv[2];
   std::size_t n = 0;
   parse_size(argv[3], n);
@@ -341,14 +361,16 @@ int child_main(int argc, char** argv)
   const unsigned seed = unsigned(std::atoi(argv[5]));
   const unsigned timeout = unsigned(std::atoi(argv[6]));
   const std::size_t orientation_step = std::size_t((std::max)(1, std::atoi(argv[7])));
+  const double noise = std::atof(argv[8]);
   if(timeout > 0) ::alarm(timeout);  // SIGALRM ends a run that takes too long
 
   Mesh mesh;
   if(!read_mesh(path, mesh)) { std::cout << "error cannot read " << path << "\n"; return EXIT_FAILURE; }
   if(method == "mcf") return run_mcf(mesh);
 
-  const std::vector<Point_3> points = test_support::sample_mesh(mesh, n, seed);
+  std::vector<Point_3> points = test_support::sample_mesh(mesh, n, seed);
   mesh.clear();
+  if(noise > 0) points = with_noise(points, noise, seed);
   if(method == "seq") return run_ours<CGAL::Sequential_tag>(points, orientation_step);
 #ifdef CGAL_LINKED_WITH_TBB
   if(method == "par") return run_ours<CGAL::Parallel_tag>(points, orientation_step);
@@ -441,16 +463,16 @@ Run parse_child_output(const std::string& text)
 }
 
 Run spawn(const std::string& self, const std::string& mesh_path, std::size_t n, const std::string& method,
-          unsigned seed, unsigned timeout, std::size_t orientation_step)
+          unsigned seed, unsigned timeout, std::size_t orientation_step, double noise)
 {
   Run failed;
   char name[] = "/tmp/bench_performance_XXXXXX";
   const int fd = ::mkstemp(name);
   if(fd < 0) { failed.error = std::string("mkstemp: ") + std::strerror(errno); return failed; }
   const std::string size = std::to_string(n), seed_s = std::to_string(seed), timeout_s = std::to_string(timeout),
-                    step_s = std::to_string(orientation_step);
+                    step_s = std::to_string(orientation_step), noise_s = std::to_string(noise);
   std::vector<const char*> args = {self.c_str(), child_flag, mesh_path.c_str(), size.c_str(), method.c_str(),
-                                   seed_s.c_str(), timeout_s.c_str(), step_s.c_str(), nullptr};
+                                   seed_s.c_str(), timeout_s.c_str(), step_s.c_str(), noise_s.c_str(), nullptr};
   std::cout.flush();
   std::cerr.flush();
   const pid_t pid = ::fork();
@@ -493,6 +515,7 @@ struct Options
   std::string markdown, plot;
   unsigned repeat = 1, seed = 7, timeout = 900;
   std::size_t orientation_step = 1;  // Parameters::orientation_step()
+  double noise = 0;                  // Gaussian noise added to the samples, relative to the box diagonal
   bool parallel = true, mcf = true;
   std::string command;
   double cores_before = 0, cores_after = 0;  // available_cores() at the start and at the end
@@ -513,6 +536,7 @@ void usage(const char* self)
     "  --no-parallel       sequential runs only\n"
     "  --no-mcf            do not run Mean_curvature_flow_skeletonization\n"
     "  --orientation-step S  Parameters::orientation_step() of our runs (default 1)\n"
+    "  --noise F           Gaussian noise of F x the box diagonal added to the samples (default 0)\n"
     "  --markdown FILE     write the report as Markdown\n"
     "  --plot FILE.svg     write a log-log plot of time against points\n";
 }
@@ -578,7 +602,8 @@ void write_report_header(std::ostream& out, const Options& options)
       << ", no TBB (sequential only)\n"
 #endif
       << "- runs per configuration: " << options.repeat << " (fastest kept), sampling seed " << options.seed << "\n"
-      << "- parameters: defaults" << (options.orientation_step != 1 ? ", orientation_step(" + std::to_string(options.orientation_step) + ")" : std::string()) << "\n\n";
+      << "- parameters: defaults" << (options.orientation_step != 1 ? ", orientation_step(" + std::to_string(options.orientation_step) + ")" : std::string())
+      << (options.noise > 0 ? "; Gaussian noise of " + std::to_string(options.noise) + " x the box diagonal added to the samples" : std::string()) << "\n\n";
 
   out << "## Command\n\n```\n" << options.command << "\n```\n\n";
   if(!options.complete) out << "**Partial report: the run is still going on, or was interrupted.**\n\n";
@@ -1098,6 +1123,7 @@ int parse_options(int argc, char** argv, Options& options)
     else if(a == "--no-parallel") options.parallel = false;
     else if(a == "--no-mcf") options.mcf = false;
     else if(a == "--orientation-step") options.orientation_step = std::size_t((std::max)(1, std::atoi(value().c_str())));
+    else if(a == "--noise") options.noise = (std::max)(0., std::atof(value().c_str()));
     else if(!a.empty() && a[0] == '-') { std::cerr << "unknown option " << a << "\n"; usage(argv[0]); return EXIT_FAILURE; }
     else options.data_dir = a;
   }
@@ -1134,7 +1160,7 @@ Run best_run(const std::string& self, const Options& options, const std::string&
   Run best;
   for(unsigned k = 0; k < options.repeat; ++k)
   {
-    Run r = spawn(self, path, n, method, options.seed, options.timeout, options.orientation_step);
+    Run r = spawn(self, path, n, method, options.seed, options.timeout, options.orientation_step, options.noise);
     if(k == 0 || (r.ok && (!best.ok || r.wall < best.wall))) best = r;
     if(!r.ok) break;
   }

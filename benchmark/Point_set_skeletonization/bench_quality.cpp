@@ -5,6 +5,8 @@
 // and one SVG per case into the output folder.
 //
 // usage: bench_quality [data_folder [output_folder]] [--no-shapes] [--no-models] [--points N]
+//                      [--method level-sets|feature-points] [--outlier-ratio R] [--no-smoothing] [--shape NAME]
+//   --shape       only the ground-truth shapes whose name contains NAME
 //   data_folder   default: <source>/../shared/data
 //   output_folder default: quality_results
 
@@ -107,7 +109,7 @@ struct Our_run
 std::string describe(const PSS::Statistics& s)
 {
   std::ostringstream o;
-  o << "features " << s.feature_points << ", pairs on ray/fallback " << s.pairs_on_ray << "/" << s.pairs_fallback
+  o << "outliers " << s.outliers << ", noise level " << fixed(s.noise_level, 3) << (s.points_smoothed ? " (smoothed)" : "") << ", features " << s.feature_points << ", pairs on ray/fallback " << s.pairs_on_ray << "/" << s.pairs_fallback
     << ", no facet " << s.pairs_without_facet << ", no relevant point " << s.pairs_without_relevant_point
     << ", rejected long/skewed/outside/ball " << s.pairs_rejected_long << "/" << s.pairs_rejected_skewed << "/"
     << s.pairs_rejected_outside << "/" << s.pairs_rejected_ball
@@ -118,7 +120,7 @@ std::string describe(const PSS::Statistics& s)
   return o.str();
 }
 
-// the settings of every run of ours (--method chooses the skeleton method)
+// the settings of every run of ours (--method, --outlier-ratio and --no-smoothing change them)
 PSS::Parameters& our_parameters()
 {
   static PSS::Parameters parameters;
@@ -170,6 +172,7 @@ struct Options
   std::string output_folder = "quality_results";
   bool shapes = true, models = true;
   std::size_t number_of_points = 20000;
+  std::string shape_filter;  // only the shapes whose name contains it
 };
 
 Options parse_options(int argc, char** argv)
@@ -187,6 +190,13 @@ Options parse_options(int argc, char** argv)
       const std::string m = argv[++i];
       if(m != "level-sets" && m != "feature-points") { std::cerr << "--method: level-sets or feature-points\n"; std::exit(1); }
       our_parameters().skeleton_method(m == "level-sets" ? PSS::Skeleton_method::Level_sets : PSS::Skeleton_method::Feature_points);
+    }
+    else if(a == "--shape" && i + 1 < argc) options.shape_filter = argv[++i];
+    else if(a == "--no-smoothing") our_parameters().point_smoothing(PSS::Point_smoothing::Never);
+    else if(a == "--outlier-ratio" && i + 1 < argc)
+    {
+      try { our_parameters().outlier_ratio(std::atof(argv[++i])); }
+      catch(const std::exception& e) { std::cerr << "--outlier-ratio: " << e.what() << "\n"; std::exit(1); }
     }
     else positional.push_back(a);
   }
@@ -256,6 +266,7 @@ void run_shape_suite(std::ostream& md, const Options& options)
   std::size_t matches = 0, total = 0;
   for(const Ground_truth::Shape<K>& shape : Ground_truth::all_shapes<K>())
   {
+    if(shape.name().find(options.shape_filter) == std::string::npos) continue;
     const Ground_truth::Sample<K> clean = Ground_truth::sample_surface(shape, options.number_of_points, 1);
     for(const Ground_truth::Perturbation& perturbation : Ground_truth::all_perturbations())
     {

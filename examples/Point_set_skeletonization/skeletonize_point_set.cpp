@@ -211,6 +211,11 @@ std::vector<Setting> settings()
   count("smoothing-passes", "passes of the smoothing of Eq. (5)", d.smoothing_passes(), [](PSS::Parameters& p, std::size_t v) { p.smoothing_passes(v); });
   count("min-points", "inputs with fewer points are rejected (at least 20)", d.min_points(),
         [](PSS::Parameters& p, std::size_t v) { p.min_points(v); });
+  choice("point-smoothing", "jet smoothing of the points: automatic (when the noise level exceeds 0.45 spacings), always or never",
+         std::map<std::string, PSS::Point_smoothing>{{"automatic", PSS::Point_smoothing::Automatic}, {"always", PSS::Point_smoothing::Always}, {"never", PSS::Point_smoothing::Never}},
+         d.point_smoothing(), [](PSS::Parameters& p, PSS::Point_smoothing v) { p.point_smoothing(v); });
+  number("outlier-ratio", "points whose outlier score exceeds this x the median score are left out (0: keep all)",
+         d.outlier_ratio(), [](PSS::Parameters& p, double v) { p.outlier_ratio(v); });
   return s;
 }
 
@@ -260,7 +265,9 @@ void print_statistics(const PSS::Statistics& st)
     total += s.second;
   }
   std::cout << "  " << std::left << std::setw(20) << "total" << std::right << std::setw(8) << total << std::defaultfloat << "\n";
-  std::cout << "points " << st.input_points << " (merged duplicates " << st.merged_duplicates << "), spacing " << st.average_spacing << "\n"
+  std::cout << "points " << st.input_points << " (merged duplicates " << st.merged_duplicates << ", outliers " << st.outliers
+            << "), spacing " << st.average_spacing << ", noise level " << st.noise_level << " spacings"
+            << (st.points_smoothed ? " (points smoothed)" : "") << "\n"
             << "normals: " << (st.normals_from_input ? (st.input_normals_reoriented ? "from the input, oriented again" : "from the input") : "estimated")
             << ", unoriented " << st.unoriented_normals
             << ", optimisation kept " << st.optimization_kept << "\n"

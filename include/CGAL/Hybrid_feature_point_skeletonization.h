@@ -39,6 +39,7 @@
 #include <CGAL/Point_set_skeletonization/internal/loop_closure.h>
 #include <CGAL/Point_set_skeletonization/internal/skeleton_smoothing.h>
 #include <CGAL/Point_set_skeletonization/internal/constants.h>
+#include <CGAL/Point_set_skeletonization/internal/input_filtering.h>
 #include <CGAL/Point_set_skeletonization/internal/input_preparation.h>
 #include <CGAL/Point_set_skeletonization/internal/objects.h>
 #include <CGAL/Point_set_skeletonization/internal/inside_test.h>
@@ -576,6 +577,10 @@ public:
   /// whether input point `i` has an oriented normal (points without one are not used)
   bool has_oriented_normal(std::size_t i) const { return m_oriented[m_input_to_internal[i]] != 0; }
 
+  /// whether input point `i` was left out as an outlier (`Parameters::outlier_ratio()`); the
+  /// accessors by input index then report the values of the nearest kept point
+  bool is_outlier(std::size_t i) const { return m_is_outlier[i] != 0; }
+
   /// the estimated (or input) unit normal of input point `i`, oriented outwards
   Vector_3 normal(std::size_t i) const
   { return Point_set_skeletonization::internal::to_vector(m_traits, m_normals[m_input_to_internal[i]]); }
@@ -793,15 +798,76 @@ private:
     m_positions = std::move(prepared.positions);
     m_points.resize(m_positions.size());
     for(std::size_t j = 0; j < m_positions.size(); ++j) m_points[j] = psi::to_point(m_traits, m_positions[j]);
-    m_frame = psi::compute_frame<Geom_traits>(m_options.frame(), m_points, m_positions);
+    m_is_outlier.assign(m_range.size(), 0);
 
     // One Kd-tree and one neighbour cache serve every stage.
     m_search.reset(new Search(m_points, ConcurrencyTag()));
+    cache_neighbors();
+    const std::vector<std::size_t> outliers = psi::outliers(m_positions, m_neighbors, m_options.outlier_ratio());
+    if(!outliers.empty()) leave_out(outliers);
+    m_stats.noise_level = psi::noise_level(m_positions, m_neighbors, m_spacing);
+    const Point_set_skeletonization::Point_smoothing smoothing = m_options.point_smoothing();
+    if(smoothing == Point_set_skeletonization::Point_smoothing::Always ||
+       (smoothing == Point_set_skeletonization::Point_smoothing::Automatic && m_stats.noise_level > psi::noisy_level))
+    {
+      psi::smooth_points<ConcurrencyTag>(m_points, m_positions,
+        psi::smoothing_neighbor_factor * m_options.number_of_geometry_neighbors(), m_traits);
+      m_stats.points_smoothed = true;
+      m_search.reset(new Search(m_points, ConcurrencyTag()));
+      cache_neighbors();
+    }
+    m_frame = psi::compute_frame<Geom_traits>(m_options.frame(), m_points, m_positions);
+    m_stats.average_spacing = std::accumulate(m_spacing.begin(), m_spacing.end(), 0.) / double(m_spacing.size());
+  }
+
+  void cache_neighbors()
+  {
     const std::size_t k = (std::min)((std::max)({m_options.number_of_neighbors(),
                                                  m_options.number_of_geometry_neighbors() - 1, std::size_t(6)}),
                                      m_points.size() - 1);
-    psi::cache_neighbors<ConcurrencyTag>(*m_search, m_points, m_positions, k, m_neighbors, m_spacing);
-    m_stats.average_spacing = std::accumulate(m_spacing.begin(), m_spacing.end(), 0.) / double(m_spacing.size());
+    Point_set_skeletonization::internal::cache_neighbors<ConcurrencyTag>(*m_search, m_points, m_positions, k,
+                                                                         m_neighbors, m_spacing);
+  }
+
+  // takes the distinct points `removed` (increasing) out; their input points take the values
+  // and the skeleton vertex of the nearest kept point
+  void leave_out(const std::vector<std::size_t>& removed)
+  {
+    namespace psi = Point_set_skeletonization::internal;
+    const std::size_t n = m_positions.size();
+    std::vector<char> keep(n, 1);
+    for(std::size_t j : removed) keep[j] = 0;
+    std::vector<std::size_t> new_index(n, psi::no_index);
+    std::vector<Vec3> positions;
+    std::vector<Point_3> points;
+    std::vector<std::size_t> internal_to_input;
+    for(std::size_t j = 0; j < n; ++j)
+    {
+      if(!keep[j]) continue;
+      new_index[j] = positions.size();
+      positions.push_back(m_positions[j]);
+      points.push_back(m_points[j]);
+      internal_to_input.push_back(m_internal_to_input[j]);
+    }
+    if(positions.size() < m_options.min_points())
+      psi::input_preparation_impl::throw_too_few("points apart from the outliers", positions.size(), m_options.min_points());
+    const std::vector<Point_3> removed_points = [&] {
+      std::vector<Point_3> r;
+      for(std::size_t j : removed) r.push_back(m_points[j]);
+      return r;
+    }();
+    m_positions = std::move(positions);
+    m_points = std::move(points);
+    m_internal_to_input = std::move(internal_to_input);
+    m_search.reset(new Search(m_points, ConcurrencyTag()));
+    for(std::size_t r = 0; r < removed.size(); ++r) new_index[removed[r]] = m_search->nearest(removed_points[r]);
+    for(std::size_t i = 0; i < m_input_to_internal.size(); ++i)
+    {
+      if(!keep[m_input_to_internal[i]]) m_is_outlier[i] = 1;
+      m_input_to_internal[i] = new_index[m_input_to_internal[i]];
+    }
+    m_stats.outliers = removed.size();
+    cache_neighbors();
   }
 
   // input
@@ -822,6 +888,7 @@ private:
   std::vector<Vec3> m_positions;
   std::vector<std::size_t> m_input_to_internal;
   std::vector<std::size_t> m_internal_to_input;   // the first input point of each distinct point
+  std::vector<char> m_is_outlier;                 // by input index
   std::unique_ptr<Search> m_search;
   Point_set_skeletonization::internal::Neighbor_lists m_neighbors;
   std::vector<double> m_spacing;         // mean distance of each point to its nearest (internal::spacing_neighbors)

@@ -179,6 +179,7 @@ TEST_CASE("Every setting refuses a value outside its range, in every build type"
     {"loop_distance_factor", {[](PSS::Parameters& p) { p.loop_distance_factor(0); }}},
     {"expected_genus", {[](PSS::Parameters& p) { p.expected_genus(-2); }}},
     {"min_points", {[](PSS::Parameters& p) { p.min_points(19); }}},
+    {"outlier_ratio", {[](PSS::Parameters& p) { p.outlier_ratio(1.9); }, [](PSS::Parameters& p) { p.outlier_ratio(-1); }, [=](PSS::Parameters& p) { p.outlier_ratio(nan); }}},
     {"max_relevant_point_visits", {[](PSS::Parameters& p) { p.max_relevant_point_visits(0); }}},
     {"orientation_step", {[](PSS::Parameters& p) { p.orientation_step(0); }}},
     {"max_orientation_points", {[](PSS::Parameters& p) { p.max_orientation_points(999); }}},
@@ -213,7 +214,8 @@ TEST_CASE("Every setting refuses a value outside its range, in every build type"
   CHECK_NOTHROW(PSS::Parameters().number_of_neighbors(3).number_of_geometry_neighbors(6).opposite_normal_threshold(-1)
                   .opposite_normal_threshold(0).pruning_threshold(0).ball_ratio(0).ball_ratio(1).max_chord_angle(180)
                   .facet_dead_zone(0).expected_genus(-1).min_points(20).max_orientation_points(1000).max_spectral_points(10)
-                  .normal_smoothing_weight(0).distance_weight(0).min_regions_per_pass(0).smoothing_passes(0));
+                  .normal_smoothing_weight(0).distance_weight(0).min_regions_per_pass(0).smoothing_passes(0)
+                  .outlier_ratio(0).outlier_ratio(2));
 }
 
 TEST_CASE("Sphere: exactly six distance extremes, on the axes", "[features]")

@@ -614,6 +614,30 @@ TEST_CASE("Quality: the Y keeps its topology under 0.3% noise, 20% removal and 2
   }
 }
 
+TEST_CASE("Quality: noise of 1% of the diagonal is measured and smoothed, the torus keeps its one loop",
+          "[quality][pipeline][noise]")
+{
+  // Noise of about three spacings: without the jet smoothing the torus gets 8 endpoints and 5
+  // junctions. With noise of 0.3% (about a spacing) the points are left as they are.
+  const Shape shape = GT_shapes::torus<K>();
+  const Sample clean = GT_shapes::sample_surface(shape, 20000, 1);
+  const Sample noisy = GT_shapes::perturb(shape, clean, {GT_shapes::Perturbation_kind::Gaussian_noise, 0.01, 16});
+  const Quality_run run(shape, noisy, clean);
+  INFO(run.report());
+  CHECK(run.skeletonization->statistics().points_smoothed);
+  CHECK(run.errors.topology_matches);
+  CHECK(run.centredness >= 0.90);
+
+  const Sample mild = GT_shapes::perturb(shape, clean, {GT_shapes::Perturbation_kind::Gaussian_noise, 0.003, 11});
+  const Quality_run mild_run(shape, mild, clean);
+  INFO(mild_run.report());
+  CHECK_FALSE(mild_run.skeletonization->statistics().points_smoothed);
+  CHECK(mild_run.errors.topology_matches);
+  const Quality_run clean_run(shape, clean, clean);
+  CHECK_FALSE(clean_run.skeletonization->statistics().points_smoothed);
+  CHECK(clean_run.skeletonization->statistics().noise_level < 0.15);
+}
+
 TEST_CASE("Quality: the paper's Table 5 scenario, the stick human with 10, 20 and 40% of the points missing",
           "[quality][pipeline][missing]")
 {

@@ -754,3 +754,78 @@ TEST_CASE("10% outliers in the bounding box: no crash, a valid skeleton or Inval
   for(auto v : CGAL::make_range(boost::vertices(skeleton))) if(stick_human().is_inside(skeleton[v].point)) ++inside;
   CHECK(double(inside) >= 0.5 * double(boost::num_vertices(skeleton)));
 }
+
+TEST_CASE("Outliers in the box are left out: the sample kept, the far outliers removed, every point mapped",
+          "[robustness][input][outliers]")
+{
+  const Ground_truth::Sample<K> sample = Ground_truth::sample_surface(stick_human(), 10000, 21);
+  const Ground_truth::Sample<K> noisy = Ground_truth::add_outliers(sample, 0.01, 14);
+  const std::size_t n = sample.points.size();
+  REQUIRE(noisy.points.size() == n + 100);
+
+  Parallel_skeletonization clean_run(sample.points);
+  Skeleton clean;
+  REQUIRE(clean_run(clean));
+  CHECK(clean_run.statistics().outliers == 0);
+  const double h = clean_run.statistics().average_spacing;
+
+  Parallel_skeletonization run(noisy.points);
+  Skeleton skeleton;
+  REQUIRE(run(skeleton));
+  check_valid(skeleton, noisy.points);
+  // the outliers farther than 4 spacings from the surface sample
+  std::size_t far = 0, far_removed = 0, flagged = 0;
+  for(std::size_t i = 0; i < noisy.points.size(); ++i)
+  {
+    if(run.is_outlier(i)) ++flagged;
+    if(i < n) { CHECK_FALSE(run.is_outlier(i)); continue; }
+    const V p = to_v(noisy.points[i]);
+    double nearest = std::numeric_limits<double>::infinity();
+    for(const Point& q : sample.points) nearest = (std::min)(nearest, (to_v(q) - p).norm());
+    if(nearest <= 4 * h) continue;
+    ++far;
+    if(run.is_outlier(i)) ++far_removed;
+  }
+  INFO(far_removed << " of " << far << " far outliers removed, " << flagged << " points flagged");
+  CHECK(flagged == run.statistics().outliers);
+  CHECK(far >= 50);
+  CHECK(double(far_removed) >= 0.9 * double(far));
+  // an outlier belongs to the vertex of its nearest kept point, with that point's normal
+  std::vector<std::size_t> vertex_of(noisy.points.size(), std::size_t(-1));
+  for(auto v : CGAL::make_range(boost::vertices(skeleton)))
+    for(std::size_t i : skeleton[v].correspondence) vertex_of[i] = std::size_t(v);
+  for(std::size_t i = n; i < noisy.points.size(); ++i)
+  {
+    if(!run.is_outlier(i)) continue;
+    const V p = to_v(noisy.points[i]);
+    std::size_t nearest = 0;
+    for(std::size_t j = 1; j < noisy.points.size(); ++j)
+      if(!run.is_outlier(j) && (to_v(noisy.points[j]) - p).squaredNorm() < (to_v(noisy.points[nearest]) - p).squaredNorm())
+        nearest = j;
+    CHECK(vertex_of[i] == vertex_of[nearest]);
+    CHECK(run.normal(i) == run.normal(nearest));
+  }
+  CHECK(human_topology(skeleton) == stick_human().expected_topology());
+
+  // with the ratio 0 every point stays
+  Parallel_skeletonization kept(noisy.points);
+  kept.set_options(PSS::Parameters().outlier_ratio(0));
+  kept.prepare_input();
+  CHECK(kept.statistics().outliers == 0);
+  for(std::size_t i = 0; i < noisy.points.size(); ++i) CHECK_FALSE(kept.is_outlier(i));
+}
+
+TEST_CASE("Noise level: below 0.2 spacings on a clean sample, above 0.3 with noise of 1% of the diagonal",
+          "[robustness][input][noise]")
+{
+  const Ground_truth::Sample<K> sample = Ground_truth::sample_surface(stick_human(), 10000, 21);
+  Parallel_skeletonization clean(sample.points);
+  clean.prepare_input();
+  const Points noisy_points = Ground_truth::add_gaussian_noise(sample, 0.01, 16).points;
+  Parallel_skeletonization noisy(noisy_points);
+  noisy.prepare_input();
+  INFO("clean " << clean.statistics().noise_level << ", noisy " << noisy.statistics().noise_level);
+  CHECK(clean.statistics().noise_level > 0);
+  CHECK(clean.statistics().noise_level < 0.2);
+  CHECK(noisy.statistics().noise_level > 0.3);
+}

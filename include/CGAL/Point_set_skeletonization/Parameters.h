@@ -107,6 +107,14 @@ enum class Skeleton_method {
 };
 
 /// \ingroup PkgPointSetSkeletonizationRef
+/// \brief when the points are smoothed (CGAL's `jet_smooth_point_set()`) before the skeleton is made.
+enum class Point_smoothing {
+  Automatic, ///< when `Statistics::noise_level` exceeds 0.45 spacings: noise larger than the spacing (default)
+  Always,    ///< always
+  Never      ///< never (the paper)
+};
+
+/// \ingroup PkgPointSetSkeletonizationRef
 /// \brief the algorithm settings of `Hybrid_feature_point_skeletonization`.
 ///
 /// Each getter returns the value, and the setter of the same name sets it and returns
@@ -422,6 +430,29 @@ public:
   /// sets `min_points()` and returns `*this`; throws `Invalid_parameter` outside the range
   Parameters& min_points(std::size_t v) { internal::check_setting(v >= 20, "min_points", v, "at least 20"); m_min_points = v; return *this; }
 
+  /// the ratio above which a point is an outlier and is left out of the computation.
+  /// A point's score is that of CGAL's `remove_outliers()`: the root of the mean squared
+  /// distance to itself and its 6 nearest neighbours. A point whose score exceeds this ratio
+  /// times the median score of its neighbours, or 5 times the median score of all points, is
+  /// left out of the internal copy of the input (`Statistics::outliers`); the input itself is
+  /// not modified. An outlier belongs to the skeleton vertex of its nearest kept point, and
+  /// the accessors by input index report that point's values. 0 keeps every point. Not in the paper.
+  /// %Default: 3 (0 in `paper_mode()`). Range: 0, or at least 2.
+  double outlier_ratio() const { return m_outlier_ratio; }
+  /// sets `outlier_ratio()` and returns `*this`; throws `Invalid_parameter` outside the range
+  Parameters& outlier_ratio(double v) { internal::check_setting(v == 0 || (std::isfinite(v) && v >= 2), "outlier_ratio", v, "0, or finite and at least 2"); m_outlier_ratio = v; return *this; }
+
+  /// when the internal copy of the points is smoothed: CGAL's `jet_smooth_point_set()` with
+  /// 3 x `number_of_geometry_neighbors()` neighbours projects every point onto the 2-jet fitted
+  /// to its neighbours (`Statistics::points_smoothed`). Noise larger than the spacing makes
+  /// spurious feature points and breaks the cross-sections; milder noise is better left alone,
+  /// as smoothing also thins narrow parts. `Automatic` smooths when the measured noise level
+  /// calls for it, so that clean samples are left as they are. Not in the paper.
+  /// %Default: `Point_smoothing::Automatic` (`Never` in `paper_mode()`).
+  Point_set_skeletonization::Point_smoothing point_smoothing() const { return m_point_smoothing; }
+  /// sets `point_smoothing()` and returns `*this`.
+  Parameters& point_smoothing(Point_set_skeletonization::Point_smoothing v) { m_point_smoothing = v; return *this; }
+
   /// @}
 
   /// \name Advanced settings
@@ -489,6 +520,8 @@ public:
      .pruning_rule(Point_set_skeletonization::Pruning_rule::Paper)
      .prune_needs_junction(false)
      .surface_fallback(false)
+     .outlier_ratio(0)
+     .point_smoothing(Point_set_skeletonization::Point_smoothing::Never)
      .skeleton_method(Point_set_skeletonization::Skeleton_method::Feature_points);
     return p;
   }
@@ -532,6 +565,8 @@ private:
   int m_expected_genus = -1;
   std::size_t m_smoothing_passes = 1;
   std::size_t m_min_points = 300;
+  double m_outlier_ratio = 3;
+  Point_set_skeletonization::Point_smoothing m_point_smoothing = Point_set_skeletonization::Point_smoothing::Automatic;
   std::size_t m_orientation_step = 1;
   std::size_t m_max_orientation_points = 250000;
   double m_object_link_factor = 3;

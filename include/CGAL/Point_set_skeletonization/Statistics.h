@@ -25,7 +25,13 @@ struct Statistics
   /// @{
   std::size_t input_points = 0;          ///< points in the input range
   std::size_t merged_duplicates = 0;     ///< points merged into an (almost) identical one
+  std::size_t outliers = 0;              ///< distinct points left out as outliers (`Parameters::outlier_ratio()`)
   double average_spacing = 0;            ///< h: mean distance to the 6 nearest neighbours
+  /// the noise of the points in units of h: the median over the points of the residual of the
+  /// quadric fitted to their neighbours, divided by their spacing (measured before any smoothing).
+  /// Clean samples and meshes measure below 0.15, noisy scans 0.3 and more.
+  double noise_level = 0;
+  bool points_smoothed = false;          ///< the points were smoothed (`Parameters::point_smoothing()`)
   /// @}
 
   /// \name Normals (Section 4.2)

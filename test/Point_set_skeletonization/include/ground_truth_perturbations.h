@@ -341,14 +341,15 @@ struct Perturbation
   }
 };
 
-// returns the perturbations of the quality suite: clean, 0.3% and 1% noise, 10%, 20% and
-// 40% uniform removal, 10%, 20% and 40% missing patches, single view, 1% outliers, and one half
-// 5 times denser than the other.
+// returns the perturbations of the quality suite: clean, 0.3%, 1% and 2% noise, 10%, 20% and
+// 40% uniform removal, 10%, 20% and 40% missing patches, single view, 1% and 5% outliers, and
+// one half 5 times denser than the other.
 inline std::vector<Perturbation> all_perturbations()
 {
   return {{Perturbation_kind::None, 0, 1},
           {Perturbation_kind::Gaussian_noise, 0.003, 11},
           {Perturbation_kind::Gaussian_noise, 0.01, 16},
+          {Perturbation_kind::Gaussian_noise, 0.02, 21},
           {Perturbation_kind::Uniform_removal, 0.1, 17},
           {Perturbation_kind::Uniform_removal, 0.2, 12},
           {Perturbation_kind::Uniform_removal, 0.4, 18},
@@ -357,6 +358,7 @@ inline std::vector<Perturbation> all_perturbations()
           {Perturbation_kind::Missing_patches, 0.4, 20},
           {Perturbation_kind::Single_view, 0, 1},
           {Perturbation_kind::Outliers, 0.01, 14},
+          {Perturbation_kind::Outliers, 0.05, 22},
           {Perturbation_kind::Uneven_density, 0.8, 15}};
 }
 

@@ -30,6 +30,24 @@ constexpr double flatness_ratio = 1e-8;
 /// the local spacing of a point is its mean distance to this many nearest points
 constexpr std::size_t spacing_neighbors = 6;
 
+// A point whose outlier score exceeds this times the median score of all points is an outlier
+// whatever its neighbours: above the largest score of every uniformly sampled model measured
+// (3.3), and only the sparsest returns (under 1%) of a LiDAR tree.
+constexpr double far_outlier_ratio = 5;
+
+// Above this noise level (in spacings) `Point_smoothing::Automatic` smooths the points. The
+// measure grows with the noise up to about 0.5, where the noise exceeds the spacing and the
+// neighbourhoods become blobs: the ground-truth shapes with noise of 1% and 2% of the diagonal
+// measure 0.48-0.53 and are smoothed to advantage (torus, genus 2 and star exact); noise of
+// 0.3% (0.29-0.41), noisy mesh vertices (a horse, 0.37) and LiDAR trees (0.29-0.43) lose
+// branches when smoothed; clean samples and meshes measure under 0.15.
+constexpr double noisy_level = 0.45;
+
+// The neighbours of the jet fits of the smoothing, as a multiple of the geometry neighbours:
+// noise of several spacings needs fits wider than those of the normals (measured: 1x loses 3
+// of the 9 ground-truth shapes at 1% noise, 3x gains 3 and 5x loses a 2% case).
+constexpr std::size_t smoothing_neighbor_factor = 3;
+
 // Normals
 
 /// given normals are oriented again when more than this share of neighbour pairs point to
