@@ -287,6 +287,8 @@ int run_ours(const std::vector<Point_3>& points, std::size_t orientation_step)
             << "vertices " << boost::num_vertices(skeleton) << "\n"
             << "edges " << boost::num_edges(skeleton) << "\n"
             << "cg_iterations " << stats.solver_iterations << "\n"
+            << "outliers " << stats.outliers << "\n"
+            << "points_smoothed " << stats.points_smoothed << "\n"
             << "peak_kb " << status_kb("VmHWM") << "\n";
   for(auto v : CGAL::make_range(boost::vertices(skeleton)))
   {

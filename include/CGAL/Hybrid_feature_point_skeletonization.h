@@ -805,7 +805,7 @@ private:
     cache_neighbors();
     const std::vector<std::size_t> outliers = psi::outliers(m_positions, m_neighbors, m_options.outlier_ratio());
     if(!outliers.empty()) leave_out(outliers);
-    m_stats.noise_level = psi::noise_level(m_positions, m_neighbors, m_spacing);
+    m_stats.noise_level = psi::noise_level<ConcurrencyTag>(m_positions, m_neighbors, m_spacing);
     const Point_set_skeletonization::Point_smoothing smoothing = m_options.point_smoothing();
     if(smoothing == Point_set_skeletonization::Point_smoothing::Always ||
        (smoothing == Point_set_skeletonization::Point_smoothing::Automatic && m_stats.noise_level > psi::noisy_level))
@@ -860,6 +860,11 @@ private:
     m_points = std::move(points);
     m_internal_to_input = std::move(internal_to_input);
     m_search.reset(new Search(m_points, ConcurrencyTag()));
+    if(m_neighbors.k < m_points.size())
+      psi::remove_from_neighbor_cache<ConcurrencyTag>(*m_search, m_points, m_positions, keep, new_index,
+                                                      m_neighbors, m_spacing);
+    else
+      cache_neighbors();
     for(std::size_t r = 0; r < removed.size(); ++r) new_index[removed[r]] = m_search->nearest(removed_points[r]);
     for(std::size_t i = 0; i < m_input_to_internal.size(); ++i)
     {
@@ -867,7 +872,6 @@ private:
       m_input_to_internal[i] = new_index[m_input_to_internal[i]];
     }
     m_stats.outliers = removed.size();
-    cache_neighbors();
   }
 
   // input

@@ -216,8 +216,8 @@ def test_non_finite_coordinate(tripod):
 
 
 def test_too_few_points(tripod):
-    with pytest.raises(ValueError, match=r"too few points: 100 \(at least 300 are needed\)"):
-        pss.skeletonize(tripod[:100])
+    with pytest.raises(ValueError, match=r"too few points: 40 \(at least 50 are needed\)"):
+        pss.skeletonize(tripod[:40])
     with pytest.raises(ValueError, match="too few points: 0"):
         pss.skeletonize(np.zeros((0, 3)))
 

@@ -11,7 +11,7 @@ file(WRITE "${WORK_DIR}/truncated.ply" "ply\nformat ascii 1.0\nelement vertex 10
 set(few "")
 set(flat "")
 set(nonfinite "ply\nformat ascii 1.0\nelement vertex 400\nproperty double x\nproperty double y\nproperty double z\nend_header\n")
-foreach(i RANGE 99)
+foreach(i RANGE 39)
   string(APPEND few "${i} 0.5 0.25\n")
 endforeach()
 foreach(i RANGE 19)

@@ -915,7 +915,7 @@ TEST_CASE("Bad input gives a clear exception", "[input]")
   };
   const Sample s = sphere(1000, 1.);
   Points points = to_points(s.points);
-  CHECK(code_of(Points(points.begin(), points.begin() + 100)) == int(PSS::Invalid_input::Too_few_points));
+  CHECK(code_of(Points(points.begin(), points.begin() + 40)) == int(PSS::Invalid_input::Too_few_points));
   Points with_nan = points;
   with_nan[17] = K::Point_3(std::nan(""), 0, 0);
   CHECK(code_of(with_nan) == int(PSS::Invalid_input::Non_finite_coordinate));

@@ -918,8 +918,9 @@ TEST_CASE("check_OFF_header: the vertex count must fit in the file", "[io][read]
   CHECK_THAT(OFF_error("OFF\n4000000000 0 0\n1 2 3\n"),
              Catch::Contains("the header announces 4000000000 vertices but the file holds at most 4"));
   CHECK_THAT(OFF_error("NOFF\n1000 0 0\n1 2 3 0 0 1\n"), Catch::Contains("announces 1000 vertices"));
+  CHECK_THAT(OFF_error("COFF\n4000000000 0 0\n"), Catch::Contains("announces 4000000000 vertices"));
   // left to CGAL's reader: other signatures and counts that are not plain integers
-  CHECK(OFF_error("COFF\n4000000000 0 0\n").empty());
+  CHECK(OFF_error("PLY\n4000000000 0 0\n").empty());
   CHECK(OFF_error("OFF\n-5 0 0\n1 2 3\n").empty());
 }
 
@@ -960,6 +961,12 @@ TEST_CASE("read_point_set reads good PLY, OFF and XYZ files", "[io][read]")
     Point_set points;
     CHECK(read_error(folder, "points.off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n", points).empty());
     CHECK(points.size() == 3);
+    // the vertices of a mesh with colours
+    Point_set coloured;
+    CHECK(read_error(folder, "coloured.off", "COFF\n4 1 0\n0 0 0 192 192 192 255\n1 0 0 192 192 192 255\n"
+                                             "0 1 0 192 192 192 255\n0 0 2.5 9 9 9 255\n3 0 1 2\n", coloured).empty());
+    REQUIRE(coloured.size() == 4);
+    CHECK(coloured.point(*(coloured.begin() + 3)) == Epick::Point_3(0, 0, 2.5));
     Point_set more;
     CHECK(read_error(folder, "points.xyz", "0 0 0\n1 0 0\n", more).empty());
     CHECK(more.size() == 2);

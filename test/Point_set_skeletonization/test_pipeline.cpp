@@ -569,7 +569,7 @@ TEST_CASE("Named parameters: settings, statistics and the seed, as CGAL's named 
 
   // the statistics are copied when the input is refused too
   PSS::Statistics refused;
-  const Points few(points.begin(), points.begin() + 100);
+  const Points few(points.begin(), points.begin() + 40);
   Skeleton none;
   CHECK_THROWS_AS(CGAL::extract_hybrid_feature_point_skeleton(few, none, PSS::parameters::statistics(refused)),
                   PSS::Invalid_input);

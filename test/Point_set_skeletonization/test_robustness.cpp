@@ -495,10 +495,10 @@ TEST_CASE("Non-finite coordinates: Invalid_input::Non_finite_coordinate", "[robu
   CHECK(invalid_input_code(all_nan) == int(PSS::Invalid_input::Non_finite_coordinate));
 }
 
-TEST_CASE("Too few points: 0, 1, 10, 100, min_points - 1 and all identical", "[robustness][input]")
+TEST_CASE("Too few points: 0, 1, 10, 40, min_points - 1 and all identical", "[robustness][input]")
 {
   const Points clean = y_points(3000);
-  for(std::size_t n : {std::size_t(0), std::size_t(1), std::size_t(10), std::size_t(100), PSS::Parameters().min_points() - 1})
+  for(std::size_t n : {std::size_t(0), std::size_t(1), std::size_t(10), std::size_t(40), PSS::Parameters().min_points() - 1})
   {
     INFO(n << " points");
     CHECK(invalid_input_code(Points(clean.begin(), clean.begin() + std::ptrdiff_t(n))) == int(PSS::Invalid_input::Too_few_points));
@@ -507,9 +507,9 @@ TEST_CASE("Too few points: 0, 1, 10, 100, min_points - 1 and all identical", "[r
   }
   CHECK(invalid_input_code(Points(5000, Point(1, 2, 3))) == int(PSS::Invalid_input::Too_few_points));
   CHECK(invalid_input_code(Points(5000, Point(0, 0, 0))) == int(PSS::Invalid_input::Too_few_points));
-  // 3000 copies of 100 distinct points: too few distinct points
+  // 1200 copies of 40 distinct points: too few distinct points
   Points copies;
-  for(int c = 0; c < 30; ++c) copies.insert(copies.end(), clean.begin(), clean.begin() + 100);
+  for(int c = 0; c < 30; ++c) copies.insert(copies.end(), clean.begin(), clean.begin() + 40);
   CHECK(invalid_input_code(copies) == int(PSS::Invalid_input::Too_few_points));
 }
 
@@ -828,4 +828,20 @@ TEST_CASE("Noise level: below 0.2 spacings on a clean sample, above 0.3 with noi
   CHECK(clean.statistics().noise_level > 0);
   CHECK(clean.statistics().noise_level < 0.2);
   CHECK(noisy.statistics().noise_level > 0.3);
+}
+
+TEST_CASE("Sparse input: a Y of about 90 or 180 points gets its three arms", "[robustness][input][sparse]")
+{
+  // y_points(n) keeps the samples outside the other arms: about 70% of n
+  for(std::size_t n : {std::size_t(125), std::size_t(250)})
+  {
+    const Points points = y_points(n);
+    INFO(points.size() << " points");
+    CHECK(points.size() >= 80);
+    Skeleton skeleton;
+    REQUIRE(invalid_input_code(points, &skeleton) < 0);
+    check_valid(skeleton, points);
+    INFO(to_string(topology(skeleton)));
+    CHECK(topology(skeleton) == Shape_of_graph({1, 3, 1, 0}));
+  }
 }

@@ -425,7 +425,9 @@ public:
 
   /// the smallest number of input points.
   /// Inputs with fewer (distinct) points are rejected with `Invalid_input::Too_few_points`.
-  /// Not in the paper. %Default: 300. Range: at least 20.
+  /// Below about 50 points a part has too few points for its cross-sections: a Y of 90 points
+  /// still gets its three arms, one of 60 not always, one of 30 a single vertex. Not in the paper.
+  /// %Default: 50. Range: at least 20.
   std::size_t min_points() const { return m_min_points; }
   /// sets `min_points()` and returns `*this`; throws `Invalid_parameter` outside the range
   Parameters& min_points(std::size_t v) { internal::check_setting(v >= 20, "min_points", v, "at least 20"); m_min_points = v; return *this; }
@@ -564,7 +566,7 @@ private:
   double m_loop_factor = 2;
   int m_expected_genus = -1;
   std::size_t m_smoothing_passes = 1;
-  std::size_t m_min_points = 300;
+  std::size_t m_min_points = 50;
   double m_outlier_ratio = 3;
   Point_set_skeletonization::Point_smoothing m_point_smoothing = Point_set_skeletonization::Point_smoothing::Automatic;
   std::size_t m_orientation_step = 1;

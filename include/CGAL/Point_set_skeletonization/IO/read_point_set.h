@@ -11,6 +11,7 @@
 
 #include <CGAL/Point_set_3.h>
 #include <CGAL/Point_set_3/IO.h>
+#include <CGAL/IO/OFF.h>
 #include <CGAL/IO/PLY.h>
 #include <CGAL/exceptions.h>
 
@@ -457,6 +458,28 @@ inline std::string to_upper(std::string text)
   return text;
 }
 
+// OFF, NOFF, COFF, CNOFF, STOFF, ...: the signatures of CGAL's OFF readers end with "OFF"
+inline bool is_OFF_signature(const std::string& word)
+{
+  return word.size() >= 3 && word.compare(word.size() - 3, 3, "OFF") == 0;
+}
+
+// the first word of the first line that is not empty or a comment; the stream is left where it was
+inline std::string OFF_signature(std::istream& is)
+{
+  const std::istream::pos_type start = is.tellg();
+  std::string line, word;
+  while(std::getline(is, line))
+  {
+    if(line.empty() || line[0] == '#') continue;
+    std::istringstream(line) >> word;
+    break;
+  }
+  is.clear();
+  is.seekg(start);
+  return word;
+}
+
 } // namespace internal
 /// \endcond
 
@@ -527,12 +550,12 @@ inline bool check_PLY_header(std::istream& is, std::string& error)
 /// \ingroup PkgPointSetSkeletonizationRef
 /// \brief checks the header of an OFF file for a vertex count that the file cannot hold.
 ///
-/// Only the point reader's form is checked: if the first line that is neither empty nor a
-/// comment is `OFF` or `NOFF`, and the next such line starts with a plain non-negative vertex
-/// count, the count must be at most the size of the file divided by 6 (three values, each of
-/// a digit and a separator). \cgal's point reader does not reserve memory for the count (it
-/// stops at the end of the file), but such a file is truncated. Any other content is left to
-/// `CGAL::IO::read_OFF()`. `is` must be seekable and positioned at the start of the file; it
+/// If the first line that is neither empty nor a comment is an OFF signature (`OFF`, `NOFF`,
+/// `COFF` and the other words ending with `OFF`), and the next such line starts with a plain
+/// non-negative vertex count, the count must be at most the size of the file divided by 6
+/// (three values, each of a digit and a separator): such a file is truncated, and \cgal's
+/// polygon soup reader (which reads the vertices of `COFF` files) would reserve memory for the
+/// count. Any other content is left to `CGAL::IO::read_OFF()`. `is` must be seekable and positioned at the start of the file; it
 /// is put back at that position (and its state cleared) before returning.
 ///
 /// \param is the input stream
@@ -559,7 +582,7 @@ inline bool check_OFF_header(std::istream& is, std::string& error)
     if(signature.empty())
     {
       words >> signature;
-      if(signature != "OFF" && signature != "NOFF") return true;
+      if(!internal::is_OFF_signature(signature)) return true;
       continue;
     }
     std::string count_text;
@@ -588,7 +611,9 @@ inline bool check_OFF_header(std::istream& is, std::string& error)
 /// whatever vertex count the header announces (billions of vertices throw `std::bad_alloc`).
 /// For `"ply"` the header is first checked with `check_PLY_header()`, for `"off"` with
 /// `check_OFF_header()`; then \cgal's reader of the format (`CGAL::IO::read_PLY()`,
-/// `CGAL::IO::read_OFF()` or `CGAL::IO::read_XYZ()`) reads the points, and an exception that it
+/// `CGAL::IO::read_OFF()` or `CGAL::IO::read_XYZ()`) reads the points (an OFF file other than
+/// `OFF` or `NOFF`, such as the `COFF` of a mesh with colours, through the polygon soup reader
+/// of `CGAL::IO::read_OFF()`: its vertices), and an exception that it
 /// throws (such as `std::bad_alloc`) is caught and reported in `error`, except the
 /// `CGAL::Failure_exception` of a failed assertion of \cgal, which is rethrown. The normals of the file, if any, are in the normal
 /// map of `points`, as with `CGAL::IO::read_point_set()`.
@@ -620,7 +645,18 @@ bool read_point_set(std::istream& is, const std::string& format, CGAL::Point_set
     else if(format == "off")
     {
       if(!check_OFF_header(is, error)) return false;
-      ok = ::CGAL::IO::read_OFF(is, points);
+      const std::string signature = internal::OFF_signature(is);
+      if(signature == "OFF" || signature == "NOFF")
+        ok = ::CGAL::IO::read_OFF(is, points);
+      else
+      {
+        // CGAL's point reader takes OFF and NOFF only; the vertices of meshes with colours
+        // (COFF) or texture coordinates come through its polygon soup reader
+        std::vector<Point> vertices;
+        std::vector<std::vector<std::size_t> > faces;
+        ok = ::CGAL::IO::read_OFF(is, vertices, faces, ::CGAL::parameters::verbose(false));
+        for(const Point& p : vertices) points.insert(p);
+      }
     }
     else if(format == "xyz" || format == "pwn")
       ok = ::CGAL::IO::read_XYZ(is, points);

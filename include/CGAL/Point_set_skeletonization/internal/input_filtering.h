@@ -29,6 +29,7 @@
 #include <CGAL/Point_set_skeletonization/internal/Neighbor_search.h>
 #include <CGAL/Point_set_skeletonization/internal/constants.h>
 #include <CGAL/Point_set_skeletonization/internal/conversions.h>
+#include <CGAL/Point_set_skeletonization/internal/parallel_for.h>
 #include <CGAL/Point_set_skeletonization/internal/pipeline_data.h>
 
 #include <CGAL/jet_smooth_point_set.h>
@@ -96,17 +97,17 @@ inline std::vector<std::size_t> outliers(const std::vector<Vec3>& positions, con
 /// components) through its cached neighbours, divided by its spacing. A quadric follows the
 /// curvature, so that coarse but clean samples measure low; a plane does not (the vertices of
 /// a coarse horse mesh: 0.34 against a plane, 0.15 against a quadric).
-inline double noise_level(const std::vector<Vec3>& positions, const Neighbor_lists& neighbors,
-                          const std::vector<double>& spacing, std::size_t stride = 4)
+template <class ConcurrencyTag>
+double noise_level(const std::vector<Vec3>& positions, const Neighbor_lists& neighbors,
+                   const std::vector<double>& spacing, std::size_t stride = 4)
 {
-  std::vector<double> residual;
   const std::size_t k = neighbors.k;
   if(k < 8) return 0;
-  Eigen::MatrixXd A(k, 6);
-  Eigen::VectorXd z(k);
-  for(std::size_t i = 0; i < positions.size(); i += stride)
+  std::vector<double> residual((positions.size() + stride - 1) / stride, -1.);
+  parallel_for<ConcurrencyTag>(residual.size(), [&](std::size_t r)
   {
-    if(!(spacing[i] > 0)) continue;
+    const std::size_t i = r * stride;
+    if(!(spacing[i] > 0)) return;
     Vec3 mean = Vec3::Zero();
     for(const std::size_t* j = neighbors.begin(i); j != neighbors.end(i); ++j) mean += positions[*j];
     mean /= double(k);
@@ -118,17 +119,20 @@ inline double noise_level(const std::vector<Vec3>& positions, const Neighbor_lis
     }
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
     const Eigen::Matrix3d frame = solver.eigenvectors();  // columns: normal, then the tangents
-    std::size_t row = 0;
+    Eigen::Matrix<double, Eigen::Dynamic, 6> A(static_cast<Eigen::Index>(k), 6);
+    Eigen::VectorXd z(static_cast<Eigen::Index>(k));
+    Eigen::Index row = 0;
     for(const std::size_t* j = neighbors.begin(i); j != neighbors.end(i); ++j, ++row)
     {
       const Vec3 d = frame.transpose() * (positions[*j] - mean);
       const double u = d[2] / spacing[i], v = d[1] / spacing[i];
-      A.row(Eigen::Index(row)) << u * u, u * v, v * v, u, v, 1.;
-      z[Eigen::Index(row)] = d[0] / spacing[i];
+      A.row(row) << u * u, u * v, v * v, u, v, 1.;
+      z[row] = d[0] / spacing[i];
     }
     const Eigen::VectorXd coefficients = A.colPivHouseholderQr().solve(z);
-    residual.push_back(std::sqrt((A * coefficients - z).squaredNorm() / double(k)));
-  }
+    residual[r] = std::sqrt((A * coefficients - z).squaredNorm() / double(k));
+  });
+  residual.erase(std::remove(residual.begin(), residual.end(), -1.), residual.end());
   return input_filtering_impl::median(std::move(residual));
 }
 

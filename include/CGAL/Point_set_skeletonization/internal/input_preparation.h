@@ -135,6 +135,14 @@ void sort_along_morton_curve(const std::vector<Vec3>& input, const Vec3& lo, dou
   });
 }
 
+// the mean distance from point i to the first `spacing_neighbors` of its neighbours `row`
+inline double mean_distance(const std::vector<Vec3>& positions, std::size_t i, const std::size_t* row)
+{
+  double sum = 0;
+  for(std::size_t j = 0; j < spacing_neighbors; ++j) sum += (positions[row[j]] - positions[i]).norm();
+  return sum / double(spacing_neighbors);
+}
+
 // A flat or linear cloud has no volume and no cross-sections.
 inline void check_volume(const std::vector<Vec3>& positions)
 {
@@ -199,9 +207,42 @@ void cache_neighbors(const Neighbor_search<GT>& search, const std::vector<typena
   {
     std::size_t* row = neighbors.indices.data() + i * k;
     search.k_nearest(points[i], k, row, i);  // k < n: the row is full
-    double sum = 0;
-    for(std::size_t j = 0; j < spacing_neighbors; ++j) sum += (positions[row[j]] - positions[i]).norm();
-    spacing[i] = sum / double(spacing_neighbors);
+    spacing[i] = input_preparation_impl::mean_distance(positions, i, row);
+  });
+}
+
+/// updates the cache of `cache_neighbors()` after some points were removed: `keep` marks the
+/// points kept, `new_index` numbers them (in the same order), `search`, `points` and
+/// `positions` hold them, and `neighbors.k` stays below their number. A row whose neighbours
+/// were all kept holds the same neighbours, renumbered (no point came nearer, and ties keep
+/// their order); the other rows are searched again. The result is that of `cache_neighbors()`.
+template <class ConcurrencyTag, class GT>
+void remove_from_neighbor_cache(const Neighbor_search<GT>& search, const std::vector<typename GT::Point_3>& points,
+                                const std::vector<Vec3>& positions, const std::vector<char>& keep,
+                                const std::vector<std::size_t>& new_index,
+                                Neighbor_lists& neighbors, std::vector<double>& spacing)
+{
+  const std::size_t k = neighbors.k;
+  const Neighbor_lists old = std::move(neighbors);
+  const std::vector<double> old_spacing = std::move(spacing);
+  std::vector<std::size_t> old_index(points.size());
+  for(std::size_t j = 0; j < keep.size(); ++j)
+    if(keep[j]) old_index[new_index[j]] = j;
+  neighbors.k = k;
+  neighbors.indices.assign(points.size() * k, 0);
+  spacing.assign(points.size(), 0.);
+  parallel_for<ConcurrencyTag>(points.size(), [&](std::size_t i)
+  {
+    std::size_t* row = neighbors.indices.data() + i * k;
+    const std::size_t* old_row = old.begin(old_index[i]);
+    if(std::all_of(old_row, old_row + k, [&](std::size_t j) { return keep[j] != 0; }))
+    {
+      for(std::size_t t = 0; t < k; ++t) row[t] = new_index[old_row[t]];
+      spacing[i] = old_spacing[old_index[i]];
+      return;
+    }
+    search.k_nearest(points[i], k, row, i);
+    spacing[i] = input_preparation_impl::mean_distance(positions, i, row);
   });
 }
 
