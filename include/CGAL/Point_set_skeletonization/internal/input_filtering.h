@@ -9,8 +9,8 @@
 #ifndef CGAL_POINT_SET_SKELETONIZATION_INTERNAL_INPUT_FILTERING_H
 #define CGAL_POINT_SET_SKELETONIZATION_INTERNAL_INPUT_FILTERING_H
 
-// Two measures of the prepared input, from the shared neighbour cache, and the filter the
-// first calls for:
+// Two measures of the prepared input, from the shared neighbour cache, and the filters they
+// call for:
 // - outliers: the score of a point is that of CGAL's `remove_outliers()`, the root of the mean
 //   squared distance from the point to itself and its 6 nearest neighbours. A point is an
 //   outlier when its score exceeds a ratio (3) times the median score of its neighbours: it
@@ -33,7 +33,6 @@
 #include <CGAL/Point_set_skeletonization/internal/pipeline_data.h>
 
 #include <CGAL/jet_smooth_point_set.h>
-#include <CGAL/property_map.h>
 
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
@@ -42,7 +41,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <numeric>
 #include <vector>
 
 namespace CGAL {
