@@ -850,12 +850,9 @@ private:
       internal_to_input.push_back(m_internal_to_input[j]);
     }
     if(positions.size() < m_options.min_points())
-      psi::input_preparation_impl::throw_too_few("points apart from the outliers", positions.size(), m_options.min_points());
-    const std::vector<Point_3> removed_points = [&] {
-      std::vector<Point_3> r;
-      for(std::size_t j : removed) r.push_back(m_points[j]);
-      return r;
-    }();
+      psi::throw_too_few("points apart from the outliers", positions.size(), m_options.min_points());
+    std::vector<Point_3> removed_points;
+    for(std::size_t j : removed) removed_points.push_back(m_points[j]);
     m_positions = std::move(positions);
     m_points = std::move(points);
     m_internal_to_input = std::move(internal_to_input);

@@ -51,14 +51,15 @@ struct Prepared_input
   std::size_t merged_duplicates = 0;
 };
 
-namespace input_preparation_impl {
-
+/// throws `Invalid_input::Too_few_points`: "too few `what`: `n` (at least `min_points` are needed)".
 inline void throw_too_few(const char* what, std::size_t n, std::size_t min_points)
 {
   std::ostringstream s;
   s << "too few " << what << ": " << n << " (at least " << min_points << " are needed)";
   throw Invalid_input(Invalid_input::Too_few_points, s.str());
 }
+
+namespace input_preparation_impl {
 
 template <class PointRange, class PointMap, class GT>
 std::vector<Vec3> copy_finite_points(const PointRange& range, const PointMap& point_map, const GT& traits)
@@ -161,7 +162,7 @@ Prepared_input prepare_input(const PointRange& range, const PointMap& point_map,
 {
   namespace impl = input_preparation_impl;
   const std::size_t n = range.size();
-  if(n < min_points) impl::throw_too_few("points", n, min_points);
+  if(n < min_points) throw_too_few("points", n, min_points);
   const std::vector<Vec3> input = impl::copy_finite_points(range, point_map, traits);
 
   Vec3 lo = input[0], hi = input[0];
@@ -180,7 +181,7 @@ Prepared_input prepare_input(const PointRange& range, const PointMap& point_map,
   prepared.input_to_internal.resize(n);
   for(std::size_t i = 0; i < n; ++i) prepared.input_to_internal[i] = internal_of[representative[i]];
   prepared.merged_duplicates = n - m;
-  if(m < min_points) impl::throw_too_few("distinct points", m, min_points);
+  if(m < min_points) throw_too_few("distinct points", m, min_points);
 
   // Internal coordinates are relative to the lowest corner of the box, so that a cloud far
   // from the origin (coordinates around 1e12, ulp 1e-4) keeps the precision of one near it:
