@@ -662,6 +662,15 @@ private:
 
   bool level_sets() const { return m_stats.level_sets; }
 
+  // the rays of the pairing met an opposite side but for a few: a closed surface, where the
+  // cycles of the level sets are handles rather than contacts between the parts of an open scan
+  bool closed_surface() const
+  {
+    return m_options.relevant_point_rule() == Point_set_skeletonization::Relevant_point_rule::Ray_tube &&
+           m_stats.feature_points > 0 &&
+           double(m_stats.pairs_fallback) < Point_set_skeletonization::internal::closed_surface_fallback_share * double(m_stats.feature_points);
+  }
+
   void build_level_set_skeleton()
   {
     namespace psi = Point_set_skeletonization::internal;
@@ -670,7 +679,8 @@ private:
     begin_stage("level sets");
     psi::Level_set_statistics stats;
     m_graph = psi::level_set_skeleton(m_positions, m_neighbors, m_spacing, m_stats.average_spacing,
-                                      psi::Level_set_settings(m_options, m_options.skeleton_method() == Point_set_skeletonization::Skeleton_method::Automatic),
+                                      psi::Level_set_settings(m_options, m_options.skeleton_method() == Point_set_skeletonization::Skeleton_method::Automatic,
+                                                              closed_surface()),
                                       m_band_vertex, stats);
     m_stats.objects = stats.objects;
     m_stats.level_set_pieces = stats.pieces;
@@ -711,7 +721,7 @@ private:
     {
       if(!valid[i]) continue;
       ++with_pair;
-      if(m_pairs.pairs[i].length < psi::thin_pair_spacings * m_stats.average_spacing) ++thin;
+      if(m_pairs.pairs[i].length < psi::thin_pair_spacings * m_spacing[m_features.indices[i]]) ++thin;
     }
     m_stats.thin_pairs = thin;
     m_stats.thin_part_warning =

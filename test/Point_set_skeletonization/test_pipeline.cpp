@@ -416,6 +416,27 @@ TEST_CASE("Real models: knot.off has one cycle, eight.off two", "[skeleton][real
   }
 }
 
+TEST_CASE("Mesh vertices as points: knot.off one cycle, eight.off two, man.off one tree", "[skeleton][real][sparse]")
+{
+  // Sparse (315 and 2 080 vertices) or anisotropic (rings of vertices along the limbs of the
+  // man): the level sets make the skeleton of the closed tubes, and their strong links close
+  // the handles; the man's vertex rings, close along each ring and far apart between rings,
+  // are no thin part.
+  const std::vector<std::pair<std::string, std::size_t> > models = {{"knot.off", 1}, {"eight.off", 2}, {"man.off", 0}};
+  for(const auto& model : models)
+  {
+    const test_support::Mesh mesh = test_support::read_mesh(model.first);
+    Points vertices;
+    for(auto v : mesh.vertices()) vertices.push_back(mesh.point(v));
+    const Run run(vertices);
+    INFO(model.first << ": " << run.topology);
+    CHECK(run.topology.components == 1);
+    CHECK(run.topology.cycles == model.second);
+    if(model.second == 0) CHECK(run.topology.endpoints == 5);   // head, two hands, two feet
+    check_skeleton_invariants(run.skeleton, run.points.size());
+  }
+}
+
 TEST_CASE("Real model: man.off gives one tree inside the mesh", "[skeleton][real]")
 {
   const test_support::Mesh mesh = test_support::read_mesh("man.off");
@@ -742,12 +763,17 @@ TEST_CASE("Level sets: cycles around the handles of a torus and of a solid of ge
   const Run human(to_points(capsule_union(stick_human(), 20000).points), level_sets);
   CHECK(human.topology.cycles == 0);
   CHECK(human.topology.components == 1);
-  // the automatic method forms the cycles of the level sets only when the genus is given
+  // the automatic method forms the cycles of the level sets when the genus is given, or
+  // through strong links on a closed surface; the explicit method with the weaker links
+  typedef PSS::internal::Level_set_settings Settings;
   const PSS::Parameters automatic_genus_1 = PSS::Parameters().expected_genus(1);
-  CHECK(PSS::internal::Level_set_settings(automatic_genus_1, true).form_cycles);
-  CHECK(PSS::internal::Level_set_settings(automatic_genus_1, true).max_cycles == 1);
-  CHECK_FALSE(PSS::internal::Level_set_settings(PSS::Parameters(), true).form_cycles);
-  CHECK(PSS::internal::Level_set_settings(PSS::Parameters(), false).form_cycles);
+  CHECK(Settings(automatic_genus_1, true, false).form_cycles);
+  CHECK(Settings(automatic_genus_1, true, false).max_cycles == 1);
+  CHECK_FALSE(Settings(PSS::Parameters(), true, false).form_cycles);
+  CHECK(Settings(PSS::Parameters(), true, true).form_cycles);
+  CHECK(Settings(PSS::Parameters(), true, true).min_link_strength > Settings(PSS::Parameters(), false, false).min_link_strength);
+  CHECK(Settings(PSS::Parameters(), false, false).form_cycles);
+  CHECK_FALSE(Settings(PSS::Parameters().expected_genus(0), false, true).form_cycles);
 }
 
 TEST_CASE("Automatic method: a closed thick shape keeps the paper's skeleton and paper mode never takes the level sets", "[skeleton][level sets]")

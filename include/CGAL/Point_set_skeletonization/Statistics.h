@@ -61,7 +61,7 @@ struct Statistics
   std::size_t pairs_rejected_skewed = 0; ///< pairs whose chord meets the surface obliquely at the relevant point
   std::size_t pairs_rejected_outside = 0; ///< centroids outside the shape (chords through the air between parts)
   std::size_t pairs_rejected_ball = 0;   ///< centroids too close to the surface
-  std::size_t thin_pairs = 0;            ///< pairs shorter than 3 h: chords across a thin or flat part
+  std::size_t thin_pairs = 0;            ///< pairs shorter than 3 spacings at their feature point: chords across a thin or flat part
   /// thin pairs exceed 20% of the pairs, or more than half of the feature points find no
   /// opposite side: the shape has thin or flat parts (or is an open, single-view scan), where
   /// the skeleton is unreliable

@@ -62,7 +62,8 @@ constexpr double laplacian_weight_cap = 4;
 
 // Thin parts
 
-/// a pair shorter than this many spacings crosses a part only a few points thick
+/// a pair shorter than this many spacings (at its feature point: a mesh's rings of vertices
+/// along a limb, dense along each ring, are not a thin part) crosses a part a few points thick
 constexpr double thin_pair_spacings = 3;
 /// the shape is flagged as thin when more than this share of the pairs are thin ...
 constexpr double thin_pair_share = 0.2;
@@ -76,6 +77,10 @@ constexpr double surface_fallback_radius_factor = 4;
 // failed on most of the surface (measured: at most 4.7% on the one-sided, 1%-noise and thin
 // test shapes where the level sets do better, at least 8% on the clean ones)
 constexpr double automatic_centroid_yield = 0.05;
+/// a surface whose feature points' rays end without an opposite side less often than this
+/// share is closed (measured: at most 4% on sparse mesh vertices, 11-32% on laser-scanned
+/// trees and plants)
+constexpr double closed_surface_fallback_share = 0.08;
 
 // Clustering
 

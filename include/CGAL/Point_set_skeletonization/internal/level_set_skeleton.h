@@ -31,6 +31,7 @@
 #include <cstddef>
 #include <functional>
 #include <limits>
+#include <map>
 #include <numeric>
 #include <queue>
 #include <utility>
@@ -44,10 +45,12 @@ namespace internal {
 // the local radius, and were measured on the test shapes, CGAL's models and the raw scans.
 struct Level_set_settings
 {
-  /// `automatic`: the level sets replace a failed pairing (Skeleton_method::Automatic)
-  Level_set_settings(const Parameters& p, bool automatic)
-    : form_cycles(!automatic || p.expected_genus() > 0),
-      max_cycles(p.expected_genus() < 0 ? std::numeric_limits<std::size_t>::max() : std::size_t(p.expected_genus()))
+  /// `automatic`: the level sets replace a failed pairing (Skeleton_method::Automatic);
+  /// `closed`: the rays of that pairing mostly met an opposite side
+  Level_set_settings(const Parameters& p, bool automatic, bool closed)
+    : form_cycles(p.expected_genus() > 0 || (p.expected_genus() < 0 && (!automatic || closed))),
+      max_cycles(p.expected_genus() < 0 ? std::numeric_limits<std::size_t>::max() : std::size_t(p.expected_genus())),
+      min_link_strength(automatic && p.expected_genus() < 0 ? strong_link_strength : 0.3)
   {}
 
   std::size_t graph_neighbors = 10;  // neighbours of each point in the surface graph
@@ -61,11 +64,16 @@ struct Level_set_settings
   double vertex_spacing = 1;         // chain vertices this many local radii apart
   // A cycle is kept when its weakest link has this many crossing edges per point of the
   // smaller piece, it is longer than 2 pi local radii and its pieces span this share of the
-  // object's geodesic extent; contacts between branches of a crown pass these tests too,
-  // so the automatic method forms cycles only when the genus is given.
+  // object's geodesic extent. Contacts between the branches of a tree crown pass these tests
+  // too, with links of 0.3-1.2; the handles of CGAL's models and of scanned statues have links
+  // of 1.05-2.4 (and a few of 0.8-1). Where the level sets replace a failed pairing and the
+  // genus is unknown, a cycle needs a strong link and a closed surface: a laser-scanned
+  // crown, open, leaves a fifth of its rays without an opposite side, a sparse closed mesh
+  // at most 4%.
+  static constexpr double strong_link_strength = 1;
   bool form_cycles;
   std::size_t max_cycles;
-  double min_link_strength = 0.3;
+  double min_link_strength;
   double min_cycle_length = 2 * 3.14159265358979323846;
   double min_cycle_span = 0.2;
 };
@@ -534,21 +542,59 @@ inline Skeleton_graph level_set_skeleton(const std::vector<Vec3>& positions, con
   std::size_t groups = 0;
   for(std::size_t p = 0; p < np; ++p)
     if(absorber[p] == p && degree[p] != 2) group[p] = groups++;
-  auto walk = [&](std::size_t from, std::size_t next)
+  // A chain from a junction back to itself keeps two vertices, and each of several chains
+  // between the same two junctions one, so that a short cycle is not collapsed.
+  auto chain_end = [&](std::size_t from, std::size_t next)
   {
-    // follows the chain of degree-2 nodes that starts at `next`
     std::size_t previous = from, current = next;
-    double length = 0;
-    while(degree[current] == 2 && group[current] == no_index)
+    while(degree[current] == 2)
     {
-      if(length == 0 || length >= settings.vertex_spacing * node_radius[current]) { ++groups; length = 0; }
-      group[current] = groups - 1;
       const std::size_t following = adjacent[current][0] == previous ? adjacent[current][1] : adjacent[current][0];
-      length += (node_position[following] - node_position[current]).norm();
-      if(length == 0) length = (std::numeric_limits<double>::min)();
       previous = current;
       current = following;
     }
+    return current;
+  };
+  std::map<std::pair<std::size_t, std::size_t>, std::size_t> chain_count;   // each chain twice
+  for(std::size_t p = 0; p < np; ++p)
+    if(absorber[p] == p && degree[p] != 2)
+      for(std::size_t q : adjacent[p])
+      {
+        const std::size_t e = chain_end(p, q);
+        ++chain_count[std::make_pair((std::min)(p, e), (std::max)(p, e))];
+      }
+  std::vector<std::size_t> chain;
+  auto walk = [&](std::size_t from, std::size_t next)
+  {
+    // the chain of degree-2 nodes that starts at `next`, cut every `vertex_spacing` radii
+    chain.clear();
+    std::size_t previous = from, current = next;
+    while(degree[current] == 2 && group[current] == no_index)
+    {
+      chain.push_back(current);
+      const std::size_t following = adjacent[current][0] == previous ? adjacent[current][1] : adjacent[current][0];
+      previous = current;
+      current = following;
+    }
+    if(chain.empty()) return;
+    std::vector<std::size_t> local(chain.size());
+    std::size_t count = 0;
+    double length = 0;
+    for(std::size_t c = 0; c < chain.size(); ++c)
+    {
+      if(c == 0 || length >= settings.vertex_spacing * node_radius[chain[c]]) { ++count; length = 0; }
+      local[c] = count - 1;
+      length += (node_position[c + 1 < chain.size() ? chain[c + 1] : current] - node_position[chain[c]]).norm();
+    }
+    const auto key = std::make_pair((std::min)(from, current), (std::max)(from, current));
+    const std::size_t min_count = current == from ? 2 : (chain_count.count(key) && chain_count[key] > 2 ? 1 : 0);
+    if(count < min_count && chain.size() >= min_count)
+    {
+      for(std::size_t c = 0; c < chain.size(); ++c) local[c] = c * min_count / chain.size();
+      count = min_count;
+    }
+    for(std::size_t c = 0; c < chain.size(); ++c) group[chain[c]] = groups + local[c];
+    groups += count;
   };
   for(std::size_t p = 0; p < np; ++p)
     if(degree[p] != 2)
