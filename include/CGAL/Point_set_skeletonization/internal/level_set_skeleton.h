@@ -50,7 +50,7 @@ struct Level_set_settings
   Level_set_settings(const Parameters& p, bool automatic, bool closed)
     : form_cycles(p.expected_genus() > 0 || (p.expected_genus() < 0 && (!automatic || closed))),
       max_cycles(p.expected_genus() < 0 ? std::numeric_limits<std::size_t>::max() : std::size_t(p.expected_genus())),
-      min_link_strength(automatic && p.expected_genus() < 0 ? strong_link_strength : 0.3)
+      min_link_strength(automatic && p.expected_genus() < 0 ? strong_link_strength : handle_link_strength)
   {}
 
   std::size_t graph_neighbors = 10;  // neighbours of each point in the surface graph
@@ -70,7 +70,7 @@ struct Level_set_settings
   // genus is unknown, a cycle needs a strong link and a closed surface: a laser-scanned
   // crown, open, leaves a fifth of its rays without an opposite side, a sparse closed mesh
   // at most 4%.
-  static constexpr double strong_link_strength = 1;
+  static constexpr double handle_link_strength = 0.3, strong_link_strength = 1;
   bool form_cycles;
   std::size_t max_cycles;
   double min_link_strength;
@@ -346,6 +346,13 @@ inline Cycle_extent cycle_extent(const std::vector<std::vector<std::pair<std::si
   return c;
 }
 
+/// the neighbour of the degree-2 node `current` that is not `previous`: the next node of a chain.
+inline std::size_t next_on_chain(const std::vector<std::vector<std::size_t> >& adjacent, std::size_t previous,
+                                 std::size_t current)
+{
+  return adjacent[current][0] == previous ? adjacent[current][1] : adjacent[current][0];
+}
+
 /// removes the terminal chains shorter than `factor` times the radius of the junction they
 /// hang from (a slice boundary grazing a bump, the cap around the root), repeatedly; returns
 /// for each node the node that stands for it (itself when kept).
@@ -374,7 +381,7 @@ inline std::vector<std::size_t> remove_spurs(std::vector<std::vector<std::size_t
       {
         length += (position[current] - position[previous]).norm();
         chain.push_back(current);
-        const std::size_t next = adjacent[current][0] == previous ? adjacent[current][1] : adjacent[current][0];
+        const std::size_t next = next_on_chain(adjacent, previous, current);
         previous = current;
         current = next;
       }
@@ -544,24 +551,20 @@ inline Skeleton_graph level_set_skeleton(const std::vector<Vec3>& positions, con
     if(absorber[p] == p && degree[p] != 2) group[p] = groups++;
   // A chain from a junction back to itself keeps two vertices, and each of several chains
   // between the same two junctions one, so that a short cycle is not collapsed.
-  auto chain_end = [&](std::size_t from, std::size_t next)
-  {
-    std::size_t previous = from, current = next;
-    while(degree[current] == 2)
-    {
-      const std::size_t following = adjacent[current][0] == previous ? adjacent[current][1] : adjacent[current][0];
-      previous = current;
-      current = following;
-    }
-    return current;
-  };
+  auto chain_key = [](std::size_t a, std::size_t b) { return std::make_pair((std::min)(a, b), (std::max)(a, b)); };
   std::map<std::pair<std::size_t, std::size_t>, std::size_t> chain_count;   // each chain twice
   for(std::size_t p = 0; p < np; ++p)
     if(absorber[p] == p && degree[p] != 2)
       for(std::size_t q : adjacent[p])
       {
-        const std::size_t e = chain_end(p, q);
-        ++chain_count[std::make_pair((std::min)(p, e), (std::max)(p, e))];
+        std::size_t previous = p, current = q;
+        while(degree[current] == 2)
+        {
+          const std::size_t following = next_on_chain(adjacent, previous, current);
+          previous = current;
+          current = following;
+        }
+        ++chain_count[chain_key(p, current)];
       }
   std::vector<std::size_t> chain;
   auto walk = [&](std::size_t from, std::size_t next)
@@ -572,7 +575,7 @@ inline Skeleton_graph level_set_skeleton(const std::vector<Vec3>& positions, con
     while(degree[current] == 2 && group[current] == no_index)
     {
       chain.push_back(current);
-      const std::size_t following = adjacent[current][0] == previous ? adjacent[current][1] : adjacent[current][0];
+      const std::size_t following = next_on_chain(adjacent, previous, current);
       previous = current;
       current = following;
     }
@@ -586,8 +589,7 @@ inline Skeleton_graph level_set_skeleton(const std::vector<Vec3>& positions, con
       local[c] = count - 1;
       length += (node_position[c + 1 < chain.size() ? chain[c + 1] : current] - node_position[chain[c]]).norm();
     }
-    const auto key = std::make_pair((std::min)(from, current), (std::max)(from, current));
-    const std::size_t min_count = current == from ? 2 : (chain_count.count(key) && chain_count[key] > 2 ? 1 : 0);
+    const std::size_t min_count = current == from ? 2 : (chain_count[chain_key(from, current)] > 2 ? 1 : 0);
     if(count < min_count && chain.size() >= min_count)
     {
       for(std::size_t c = 0; c < chain.size(); ++c) local[c] = c * min_count / chain.size();
