@@ -114,7 +114,7 @@ std::string describe(const PSS::Statistics& s)
     << ", rejected long/skewed/outside/ball " << s.pairs_rejected_long << "/" << s.pairs_rejected_skewed << "/"
     << s.pairs_rejected_outside << "/" << s.pairs_rejected_ball
     << ", centroids " << s.centroids << ", K " << s.spectral_clusters << ", groups " << s.groups
-    << ", skeletal points " << s.skeletal_points << " (" << s.skeletal_points_outside << " outside), pruned " << s.pruned_branches << ", merged junctions "
+    << ", skeletal points " << s.skeletal_points << " (" << s.skeletal_points_outside << " outside), pruned " << s.pruned_branches << " (+" << s.tube_pruned_branches << " in tubes), merged junctions "
     << s.merged_junctions << ", loops added " << s.loops_added << (s.thin_part_warning ? ", thin parts" : "") << "; stages:";
   for(const auto& t : s.stage_seconds) o << ' ' << t.first << ' ' << fixed(t.second, 2);
   return o.str();

@@ -198,6 +198,8 @@ std::vector<Setting> settings()
          d.pruning_rule(), [](PSS::Parameters& p, PSS::Pruning_rule v) { p.pruning_rule(v); });
   flag("prune-needs-junction", "prune only branches that end at a junction", d.prune_needs_junction(),
        [](PSS::Parameters& p, bool v) { p.prune_needs_junction(v); });
+  flag("prune-inside-tubes", "remove branches whose tip lies inside the tube of another part", d.prune_inside_tubes(),
+       [](PSS::Parameters& p, bool v) { p.prune_inside_tubes(v); });
   choice("skeleton-method", "how the skeleton is made: the paper's feature points, level sets of geodesic distance (thin parts, one-sided scans), or automatic: level sets where the paper's pairing fails",
          std::map<std::string, PSS::Skeleton_method>{{"automatic", PSS::Skeleton_method::Automatic}, {"feature-points", PSS::Skeleton_method::Feature_points}, {"level-sets", PSS::Skeleton_method::Level_sets}},
          d.skeleton_method(), [](PSS::Parameters& p, PSS::Skeleton_method v) { p.skeleton_method(v); });
@@ -282,7 +284,8 @@ void print_statistics(const PSS::Statistics& st)
                                 ", spurs removed " + std::to_string(st.level_set_spurs) + "\n" : std::string())
             << "spectral clusters K = " << st.spectral_clusters << ", groups " << st.groups
             << (st.spectral_subsampled ? " (subsampled)" : "") << ", skeletal points " << st.skeletal_points << "\n"
-            << "graph: pruned branches " << st.pruned_branches << ", merged junctions " << st.merged_junctions
+            << "graph: pruned branches " << st.pruned_branches << ", inside other tubes " << st.tube_pruned_branches
+            << ", merged junctions " << st.merged_junctions
             << ", loops added " << st.loops_added << ", smoothed vertices " << st.smoothed_vertices << "\n"
             << "skeleton: " << st.skeleton_vertices << " vertices, " << st.skeleton_edges << " edges, "
             << st.skeleton_components << " component(s), " << st.objects << " object(s)" << std::endl;

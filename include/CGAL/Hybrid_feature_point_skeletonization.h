@@ -481,7 +481,8 @@ public:
     end_stage(Stage_graph, 0.88);
   }
 
-  /// prunes (Section 6.1), merges over-junctions (6.2), forms loops (6.4) and smooths (6.3).
+  /// prunes (Section 6.1), merges over-junctions (6.2), removes the branches inside the tubes
+  /// of others, forms loops (6.4) and smooths (6.3).
   void refine_skeleton()
   {
     if(m_stage >= Stage_refined) return;
@@ -490,6 +491,18 @@ public:
     m_stats.pruned_branches = Point_set_skeletonization::internal::prune_skeleton(
       m_graph, m_options.pruning_threshold(), m_options.pruning_rule(), m_options.prune_needs_junction());
     m_stats.merged_junctions = Point_set_skeletonization::internal::merge_junctions(m_graph);
+    // Where the input was noisy (smoothed) or had outliers: on clean input a short branch
+    // against another part is a real one, a finger curled against the palm. Before loop
+    // closing, so that a second strand beside a limb is not closed into a false loop; again
+    // after it, for the spurs at the junctions that the new loops make. Only short branches in
+    // the level sets, whose radii across a tree crown are those of whole clumps of twigs.
+    m_stats.tube_pruned_branches = 0;
+    const bool disturbed = m_stats.points_smoothed ||
+      double(m_stats.outliers) >= Point_set_skeletonization::internal::disturbed_outlier_share * double(m_points.size() + m_stats.outliers);
+    const bool prune_tubes = m_options.prune_inside_tubes() && disturbed;
+    const bool alongside = !level_sets();
+    if(prune_tubes)
+      m_stats.tube_pruned_branches = Point_set_skeletonization::internal::prune_branches_inside_tubes(m_graph, alongside);
     m_stats.loops_added = 0;
     const Point_set_skeletonization::internal::Inside_test<Geom_traits> test = inside_test();
     // no inside test to guard a loop; level sets have their cycles from the surface
@@ -497,6 +510,8 @@ public:
       m_stats.loops_added = Point_set_skeletonization::internal::close_loops(
         m_graph, m_options.number_of_neighbors(), m_options.loop_distance_factor(), m_options.expected_genus(),
         [&test](const Vec3& a, const Vec3& b) { return test.segment_is_inside(a, b); });
+    if(prune_tubes && m_stats.loops_added > 0)
+      m_stats.tube_pruned_branches += Point_set_skeletonization::internal::prune_branches_inside_tubes(m_graph, alongside);
     m_stats.smoothed_vertices = Point_set_skeletonization::internal::smooth_skeleton(m_graph, m_options.smoothing_passes());
     end_stage(Stage_refined, 0.92);
   }

@@ -119,9 +119,12 @@ struct Quality_run
   GT_shapes::Skeleton_errors errors;
   double centredness = 0;
 
-  Quality_run(const Shape& shape, const Sample& input, const Sample& clean) : points(input.points)
+  Quality_run(const Shape& shape, const Sample& input, const Sample& clean,
+              const PSS::Parameters& options = PSS::Parameters())
+    : points(input.points)
   {
     skeletonization.reset(new Skeletonization(points));
+    skeletonization->set_options(options);
     REQUIRE((*skeletonization)(skeleton));
     errors = GT_shapes::compare_to_ground_truth(shape, skeleton);
     // centredness against the clean surface, as the paper measures it "with respect to the
@@ -636,6 +639,32 @@ TEST_CASE("Quality: noise of 1% of the diagonal is measured and smoothed, the to
   const Quality_run clean_run(shape, clean, clean);
   CHECK_FALSE(clean_run.skeletonization->statistics().points_smoothed);
   CHECK(clean_run.skeletonization->statistics().noise_level < 0.15);
+}
+
+TEST_CASE("Quality: branches inside the tubes of others go, so that 1% of noise or outliers leaves the exact topology",
+          "[quality][pipeline][noise]")
+{
+  // The suite's cases (20000 points, the suite's seeds) where noise or outliers leave a second
+  // strand or a fork inside a tube: without the rule each gets an extra endpoint (and the
+  // stick human a false loop through its doubled trunk).
+  struct Case { Shape shape; GT_shapes::Perturbation perturbation; };
+  const std::vector<Case> cases = {
+    {GT_shapes::helix<K>(), {GT_shapes::Perturbation_kind::Gaussian_noise, 0.01, 16}},
+    {GT_shapes::stick_human<K>(), {GT_shapes::Perturbation_kind::Gaussian_noise, 0.01, 16}},
+    {GT_shapes::star<K>(), {GT_shapes::Perturbation_kind::Outliers, 0.01, 14}},
+    {GT_shapes::genus_two<K>(), {GT_shapes::Perturbation_kind::Outliers, 0.01, 14}}};
+  for(const Case& c : cases)
+  {
+    const Sample clean = GT_shapes::sample_surface(c.shape, 20000, 1);
+    const Sample input = GT_shapes::perturb(c.shape, clean, c.perturbation);
+    const Quality_run run(c.shape, input, clean);
+    INFO(c.shape.name() << ", " << c.perturbation.name() << ": " << run.report());
+    CHECK(run.skeletonization->statistics().tube_pruned_branches >= 1);
+    CHECK(run.errors.topology_matches);
+    const Quality_run without(c.shape, input, clean, PSS::Parameters().prune_inside_tubes(false));
+    INFO("without: " << without.report());
+    CHECK_FALSE(without.errors.topology_matches);
+  }
 }
 
 TEST_CASE("Quality: the paper's Table 5 scenario, the stick human with 10, 20 and 40% of the points missing",

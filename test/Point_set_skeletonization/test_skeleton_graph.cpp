@@ -535,6 +535,56 @@ TEST_CASE("a 50-vertex straight chain is unchanged by pruning, and with needs_ju
   check_simple_and_connected(g);
 }
 
+TEST_CASE("branches inside other tubes: a short fork goes at any angle, a long strand only alongside", "[pruning]")
+{
+  // Tubes of radius 0.3 round a bar from (-2,0) to (2,0) with a stem down to (0,-2). Hanging
+  // from the bar: (a) a fork of length 0.51 whose tip is 0.1 from the bar; (b) a branch of
+  // 0.8 straight up, its tip outside every tube; (c) a strand of 1.25 running 0.15 beside the
+  // bar; (d) a loose end of 3.95 coming up from below to 0.25 beyond the stem's free end.
+  auto build = [](std::vector<std::size_t>& a, std::vector<std::size_t>& b, std::vector<std::size_t>& c,
+                  std::vector<std::size_t>& d)
+  {
+    Skeleton_graph g;
+    Skeleton_graph::Vertex first;
+    first.position = Vec3(-2, 0, 0);
+    std::vector<std::size_t> bar(1, g.add_vertex(first));
+    const std::vector<std::size_t> rest = add_chain(g, Vec3(-2, 0, 0), Vec3(2, 0, 0), 40, bar[0]);
+    bar.insert(bar.end(), rest.begin(), rest.end());
+    add_chain(g, Vec3(0, 0, 0), Vec3(0, -2, 0), 20, bar[20]);
+    a = add_chain(g, Vec3(0, 0, 0), Vec3(0.5, 0.1, 0), 2, bar[20]);
+    b = add_chain(g, Vec3(0, 0, 0), Vec3(0, 0.8, 0), 4, bar[20]);
+    c = add_chain(g, Vec3(-1.5, 0, 0), Vec3(-1.5, 0.15, 0), 1, bar[5]);
+    const std::vector<std::size_t> c2 = add_chain(g, Vec3(-1.5, 0.15, 0), Vec3(-0.4, 0.15, 0), 11, c.back());
+    c.insert(c.end(), c2.begin(), c2.end());
+    d = add_chain(g, Vec3(1, 0, 0), Vec3(1, -2.6, 0), 26, bar[30]);
+    const std::vector<std::size_t> d2 = add_chain(g, Vec3(1, -2.6, 0), Vec3(0, -2.6, 0), 10, d.back());
+    const std::vector<std::size_t> d3 = add_chain(g, Vec3(0, -2.6, 0), Vec3(0, -2.25, 0), 4, d2.back());
+    d.insert(d.end(), d2.begin(), d2.end());
+    d.insert(d.end(), d3.begin(), d3.end());
+    for(auto& v : g.vertices) v.radius = 0.3;
+    return g;
+  };
+  std::vector<std::size_t> a, b, c, d;
+  for(bool alongside : {true, false})
+  {
+    INFO("alongside " << alongside);
+    Skeleton_graph g = build(a, b, c, d);
+    const std::size_t before = g.number_of_live_vertices();
+    CHECK(psi::prune_branches_inside_tubes(g, alongside) == (alongside ? 2u : 1u));
+    CHECK(g.number_of_live_vertices() == before - a.size() - (alongside ? c.size() : 0));
+    for(std::size_t v : a) CHECK(g.vertices[v].removed);
+    for(std::size_t v : c) CHECK(g.vertices[v].removed == alongside);
+    for(std::size_t v : b) CHECK_FALSE(g.vertices[v].removed);
+    for(std::size_t v : d) CHECK_FALSE(g.vertices[v].removed);
+    check_simple_and_connected(g);
+  }
+
+  // without radii nothing contains a tip
+  Skeleton_graph g = build(a, b, c, d);
+  for(auto& v : g.vertices) v.radius = 0;
+  CHECK(psi::prune_branches_inside_tubes(g, true) == 0);
+}
+
 TEST_CASE("paper pruning rules A and B remove 1- and 2-edge tips in one pass", "[pruning]")
 {
   // A bar of length 2 with three short tips at distinct junctions: 1 edge (rule A),

@@ -374,6 +374,19 @@ public:
   /// sets `prune_needs_junction()` and returns `*this`.
   Parameters& prune_needs_junction(bool v) { m_prune_needs_junction = v; return *this; }
 
+  /// whether, on input that was smoothed (`point_smoothing()`) or had outliers (at least 0.2%
+  /// of the points, `outlier_ratio()`), a terminal branch goes when its tip lies inside the
+  /// tube of another part of the skeleton (within the radius of that part): one at most three
+  /// radii of its junction long, or a longer one that runs alongside that part, a second
+  /// strand that noise split off a limb. Applied after the pruning and again after loop
+  /// forming; in the level sets (`Skeleton_method`), to short branches only. Clean input is
+  /// left alone: there such a branch is a real part (a finger curled against the palm).
+  /// Not in the paper.
+  /// %Default: `true`.
+  bool prune_inside_tubes() const { return m_prune_inside_tubes; }
+  /// sets `prune_inside_tubes()` and returns `*this`.
+  Parameters& prune_inside_tubes(bool v) { m_prune_inside_tubes = v; return *this; }
+
   /// how the skeleton is made: from the paper's feature points, or from level sets of the
   /// geodesic distance on the points (pruning, junction merging and smoothing follow in both).
   /// `Automatic` runs the paper's stages up to the centroids and takes the level sets when the
@@ -521,6 +534,7 @@ public:
      .region_growing_stop(Point_set_skeletonization::Region_growing_stop::Density)
      .pruning_rule(Point_set_skeletonization::Pruning_rule::Paper)
      .prune_needs_junction(false)
+     .prune_inside_tubes(false)
      .surface_fallback(false)
      .outlier_ratio(0)
      .point_smoothing(Point_set_skeletonization::Point_smoothing::Never)
@@ -560,6 +574,7 @@ private:
   double m_spacing_factor = 0.5;
   Point_set_skeletonization::Pruning_rule m_pruning_rule = Point_set_skeletonization::Pruning_rule::Terminal_branches;
   bool m_prune_needs_junction = true;
+  bool m_prune_inside_tubes = true;
   Point_set_skeletonization::Skeleton_method m_method = Point_set_skeletonization::Skeleton_method::Automatic;
   bool m_close_loops = true;
   bool m_surface_fallback = true;

@@ -97,6 +97,16 @@ constexpr double region_jump_factor = 3;
 /// than the gap: a real handle, not a fold between two tips of one junction or a fingertip
 /// against the palm
 constexpr double loop_graph_distance_ratio = 8;
+/// a terminal branch whose tip lies inside the tube of another part of the skeleton (noise
+/// and outliers make these: a second strand beside a limb, a fork at its end) goes when it
+/// is at most this many radii of its junction long, whatever its direction
+constexpr double tube_spur_radii = 3;
+/// or, longer, when it runs alongside that part: its direction near the tip within 45
+/// degrees of the part's (|cos| >= this), the tip beside it, not beyond one of its ends
+constexpr double tube_alongside_cosine = 0.7;
+/// those branches are looked for only on input that was smoothed or had at least this share
+/// of outliers (clean samples have at most a few, 1% in the box leaves 0.5-0.9% found)
+constexpr double disturbed_outlier_share = 0.002;
 
 } // namespace internal
 } // namespace Point_set_skeletonization

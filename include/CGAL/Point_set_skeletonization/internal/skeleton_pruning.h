@@ -10,10 +10,12 @@
 #define CGAL_POINT_SET_SKELETONIZATION_INTERNAL_SKELETON_PRUNING_H
 
 // Spurious branch pruning (Section 6.1). Lengths are relative to the skeleton diameter,
-// the largest distance between two skeleton vertices.
+// the largest distance between two skeleton vertices. Beyond the paper, the branches whose
+// tip lies inside the tube of another part of the skeleton.
 
 #include <CGAL/Point_set_skeletonization/Parameters.h>
 #include <CGAL/Point_set_skeletonization/internal/Skeleton_graph.h>
+#include <CGAL/Point_set_skeletonization/internal/constants.h>
 #include <CGAL/Point_set_skeletonization/internal/pipeline_data.h>
 
 #include <CGAL/assertions.h>
@@ -25,6 +27,7 @@
 #include <numeric>
 #include <queue>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -226,6 +229,99 @@ inline std::size_t prune_paper_rules(Skeleton_graph& g, double threshold, bool n
     remove_pruning_branch(g, b);
     ++removed;
   }
+  return removed;
+}
+
+/// the distance from `p` to the segment [a, b]; `t` receives the parameter of the closest point.
+inline double distance_to_segment(const Vec3& p, const Vec3& a, const Vec3& b, double& t)
+{
+  const Vec3 ab = b - a;
+  const double l2 = ab.squaredNorm();
+  t = l2 > 0 ? (std::min)(1.0, (std::max)(0.0, (p - a).dot(ab) / l2)) : 0.0;
+  return (p - (a + t * ab)).norm();
+}
+
+/// whether the tip of branch `b` lies inside the tube (the radius interpolated along each
+/// edge) of an edge off the branch: with `short_branch`, any such edge; otherwise only one
+/// the branch runs alongside, parallel to it near the tip, the tip not beyond the edge's
+/// free end.
+inline bool tip_inside_tube(const Skeleton_graph& g, const Pruning_branch& b, bool short_branch,
+                            std::vector<char>& on_branch)
+{
+  for(std::size_t v : b.path) on_branch[v] = 1;
+  const Vec3& tip = g.vertices[b.tip].position;
+  // the direction near the tip: from the branch vertex one junction radius back
+  const double back_length = g.vertices[b.anchor].radius;
+  Vec3 back = g.vertices[b.anchor].position;
+  double walked = 0;
+  for(std::size_t i = 1; i < b.path.size(); ++i)
+  {
+    walked += g.length(b.path[i - 1], b.path[i]);
+    if(walked >= back_length) { back = g.vertices[b.path[i]].position; break; }
+  }
+  const Vec3 direction = tip - back;
+  bool inside = false;
+  for(std::size_t u = 0; u < g.size() && !inside; ++u)
+  {
+    if(!g.is_alive(u) || on_branch[u]) continue;
+    for(std::size_t w : g.adjacency[u])
+    {
+      if(w < u || on_branch[w]) continue;
+      const Vec3& pu = g.vertices[u].position;
+      const Vec3& pw = g.vertices[w].position;
+      double t;
+      const double d = distance_to_segment(tip, pu, pw, t);
+      if(!(d < (1 - t) * g.vertices[u].radius + t * g.vertices[w].radius)) continue;
+      if(!short_branch)
+      {
+        if((t <= 0 && g.degree(u) == 1) || (t >= 1 && g.degree(w) == 1)) continue;
+        const Vec3 edge = pw - pu;
+        const double norms = direction.norm() * edge.norm();
+        if(!(norms > 0) || std::abs(direction.dot(edge)) < tube_alongside_cosine * norms) continue;
+      }
+      inside = true;
+      break;
+    }
+  }
+  for(std::size_t v : b.path) on_branch[v] = 0;
+  return inside;
+}
+
+/// removes the terminal branches, hanging from a junction, whose tip lies inside the tube of
+/// another part of the skeleton: those at most `tube_spur_radii` radii of their junction
+/// long, and with `alongside` longer ones that run beside that part (a second strand).
+/// Shortest first, until none is left; returns how many went. Vertices without a radius
+/// contain nothing.
+inline std::size_t prune_branches_inside_tubes(Skeleton_graph& g, bool alongside)
+{
+  std::size_t removed = 0;
+  std::vector<char> on_branch(g.size(), 0);
+  for(bool changed = true; changed;)
+  {
+    changed = false;
+    std::vector<Pruning_branch> branches;
+    for(std::size_t v : g.live_vertices())
+    {
+      if(g.degree(v) != 1) continue;
+      Pruning_branch b = trace_terminal_branch(g, v);
+      if(g.degree(b.anchor) >= 3) branches.push_back(std::move(b));
+    }
+    std::sort(branches.begin(), branches.end(), pruning_branch_less);
+    for(const Pruning_branch& found : branches)
+    {
+      // an earlier removal may have changed the branch
+      if(!g.is_alive(found.tip) || g.degree(found.tip) != 1) continue;
+      const Pruning_branch b = trace_terminal_branch(g, found.tip);
+      if(g.degree(b.anchor) < 3) continue;
+      const bool short_branch = b.length <= tube_spur_radii * g.vertices[b.anchor].radius;
+      if(!short_branch && !alongside) continue;
+      if(!tip_inside_tube(g, b, short_branch, on_branch)) continue;
+      remove_pruning_branch(g, b);
+      ++removed;
+      changed = true;
+    }
+  }
+  CGAL_postcondition(g.is_valid());
   return removed;
 }
 
