@@ -147,6 +147,8 @@ TEST_CASE("Parameters default to the paper's Table 1", "[parameters]")
   CHECK(paper.number_of_neighbors() == 8);
   CHECK(p.surface_fallback());
   CHECK_FALSE(paper.surface_fallback());
+  CHECK(p.prune_inside_tubes());
+  CHECK_FALSE(paper.prune_inside_tubes());
 }
 
 TEST_CASE("Every setting refuses a value outside its range, in every build type", "[parameters]")

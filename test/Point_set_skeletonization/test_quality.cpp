@@ -104,7 +104,7 @@ std::string describe(const Skeletonization& sk)
     << ", no relevant point " << s.pairs_without_relevant_point << ", rejected long/skewed/outside/ball "
     << s.pairs_rejected_long << "/" << s.pairs_rejected_skewed << "/" << s.pairs_rejected_outside << "/" << s.pairs_rejected_ball
     << ", centroids " << s.centroids << ", K " << s.spectral_clusters << ", groups " << s.groups
-    << ", skeletal points " << s.skeletal_points << " (" << s.skeletal_points_outside << " outside), pruned " << s.pruned_branches
+    << ", skeletal points " << s.skeletal_points << " (" << s.skeletal_points_outside << " outside), pruned " << s.pruned_branches << " (+" << s.tube_pruned_branches << " in tubes)"
     << ", merged junctions " << s.merged_junctions << ", loops added " << s.loops_added
     << ", skeleton V/E " << s.skeleton_vertices << "/" << s.skeleton_edges;
   return o.str();
@@ -645,8 +645,9 @@ TEST_CASE("Quality: branches inside the tubes of others go, so that 1% of noise 
           "[quality][pipeline][noise]")
 {
   // The suite's cases (20000 points, the suite's seeds) where noise or outliers leave a second
-  // strand or a fork inside a tube: without the rule each gets an extra endpoint (and the
-  // stick human a false loop through its doubled trunk).
+  // strand or a fork inside a tube: without the rule the helix, the star and the genus-2 shape
+  // get an extra endpoint, the stick human a false loop through its doubled trunk (the check
+  // without the rule shows that the rule is what mends them).
   struct Case { Shape shape; GT_shapes::Perturbation perturbation; };
   const std::vector<Case> cases = {
     {GT_shapes::helix<K>(), {GT_shapes::Perturbation_kind::Gaussian_noise, 0.01, 16}},

@@ -540,9 +540,11 @@ TEST_CASE("branches inside other tubes: a short fork goes at any angle, a long s
   // Tubes of radius 0.3 round a bar from (-2,0) to (2,0) with a stem down to (0,-2). Hanging
   // from the bar: (a) a fork of length 0.51 whose tip is 0.1 from the bar; (b) a branch of
   // 0.8 straight up, its tip outside every tube; (c) a strand of 1.25 running 0.15 beside the
-  // bar; (d) a loose end of 3.95 coming up from below to 0.25 beyond the stem's free end.
-  auto build = [](std::vector<std::size_t>& a, std::vector<std::size_t>& b, std::vector<std::size_t>& c,
-                  std::vector<std::size_t>& d)
+  // bar; (d) a loose end of 4.1 coming up from below to 0.1 beyond the stem's free end
+  // (0.2 from the stem's last inner vertex); (e) a branch of 0.77 coming down steeply onto the
+  // bar, its tip 0.15 above it; (f) a branch of 1.86 doing the same.
+  struct Branches { std::vector<std::size_t> a, b, c, d, e, f; };
+  auto build = [](Branches& br)
   {
     Skeleton_graph g;
     Skeleton_graph::Vertex first;
@@ -551,36 +553,46 @@ TEST_CASE("branches inside other tubes: a short fork goes at any angle, a long s
     const std::vector<std::size_t> rest = add_chain(g, Vec3(-2, 0, 0), Vec3(2, 0, 0), 40, bar[0]);
     bar.insert(bar.end(), rest.begin(), rest.end());
     add_chain(g, Vec3(0, 0, 0), Vec3(0, -2, 0), 20, bar[20]);
-    a = add_chain(g, Vec3(0, 0, 0), Vec3(0.5, 0.1, 0), 2, bar[20]);
-    b = add_chain(g, Vec3(0, 0, 0), Vec3(0, 0.8, 0), 4, bar[20]);
-    c = add_chain(g, Vec3(-1.5, 0, 0), Vec3(-1.5, 0.15, 0), 1, bar[5]);
-    const std::vector<std::size_t> c2 = add_chain(g, Vec3(-1.5, 0.15, 0), Vec3(-0.4, 0.15, 0), 11, c.back());
-    c.insert(c.end(), c2.begin(), c2.end());
-    d = add_chain(g, Vec3(1, 0, 0), Vec3(1, -2.6, 0), 26, bar[30]);
-    const std::vector<std::size_t> d2 = add_chain(g, Vec3(1, -2.6, 0), Vec3(0, -2.6, 0), 10, d.back());
-    const std::vector<std::size_t> d3 = add_chain(g, Vec3(0, -2.6, 0), Vec3(0, -2.25, 0), 4, d2.back());
-    d.insert(d.end(), d2.begin(), d2.end());
-    d.insert(d.end(), d3.begin(), d3.end());
+    br.a = add_chain(g, Vec3(0, 0, 0), Vec3(0.5, 0.1, 0), 2, bar[20]);
+    br.b = add_chain(g, Vec3(0, 0, 0), Vec3(0, 0.8, 0), 4, bar[20]);
+    br.c = add_chain(g, Vec3(-1.5, 0, 0), Vec3(-1.5, 0.15, 0), 1, bar[5]);
+    const std::vector<std::size_t> c2 = add_chain(g, Vec3(-1.5, 0.15, 0), Vec3(-0.4, 0.15, 0), 11, br.c.back());
+    br.c.insert(br.c.end(), c2.begin(), c2.end());
+    br.d = add_chain(g, Vec3(1, 0, 0), Vec3(1, -2.6, 0), 26, bar[30]);
+    const std::vector<std::size_t> d2 = add_chain(g, Vec3(1, -2.6, 0), Vec3(0, -2.6, 0), 10, br.d.back());
+    const std::vector<std::size_t> d3 = add_chain(g, Vec3(0, -2.6, 0), Vec3(0, -2.1, 0), 5, d2.back());
+    br.d.insert(br.d.end(), d2.begin(), d2.end());
+    br.d.insert(br.d.end(), d3.begin(), d3.end());
+    // (e) from the bar at x = 1.5 up to (1.5, 0.45), then down onto (1.6, 0.15)
+    br.e = add_chain(g, Vec3(1.5, 0, 0), Vec3(1.5, 0.45, 0), 3, bar[35]);
+    const std::vector<std::size_t> e2 = add_chain(g, Vec3(1.5, 0.45, 0), Vec3(1.6, 0.15, 0), 2, br.e.back());
+    br.e.insert(br.e.end(), e2.begin(), e2.end());
+    // (f) from the bar at x = -1 up to (-1, 1), then down onto (-0.9, 0.15)
+    br.f = add_chain(g, Vec3(-1, 0, 0), Vec3(-1, 1, 0), 5, bar[10]);
+    const std::vector<std::size_t> f2 = add_chain(g, Vec3(-1, 1, 0), Vec3(-0.9, 0.15, 0), 4, br.f.back());
+    br.f.insert(br.f.end(), f2.begin(), f2.end());
     for(auto& v : g.vertices) v.radius = 0.3;
     return g;
   };
-  std::vector<std::size_t> a, b, c, d;
+  Branches br;
   for(bool alongside : {true, false})
   {
     INFO("alongside " << alongside);
-    Skeleton_graph g = build(a, b, c, d);
+    Skeleton_graph g = build(br);
     const std::size_t before = g.number_of_live_vertices();
-    CHECK(psi::prune_branches_inside_tubes(g, alongside) == (alongside ? 2u : 1u));
-    CHECK(g.number_of_live_vertices() == before - a.size() - (alongside ? c.size() : 0));
-    for(std::size_t v : a) CHECK(g.vertices[v].removed);
-    for(std::size_t v : c) CHECK(g.vertices[v].removed == alongside);
-    for(std::size_t v : b) CHECK_FALSE(g.vertices[v].removed);
-    for(std::size_t v : d) CHECK_FALSE(g.vertices[v].removed);
+    CHECK(psi::prune_branches_inside_tubes(g, alongside) == (alongside ? 3u : 2u));
+    CHECK(g.number_of_live_vertices() == before - br.a.size() - br.e.size() - (alongside ? br.c.size() : 0));
+    for(std::size_t v : br.a) CHECK(g.vertices[v].removed);
+    for(std::size_t v : br.e) CHECK(g.vertices[v].removed);
+    for(std::size_t v : br.c) CHECK(g.vertices[v].removed == alongside);
+    for(std::size_t v : br.b) CHECK_FALSE(g.vertices[v].removed);
+    for(std::size_t v : br.d) CHECK_FALSE(g.vertices[v].removed);
+    for(std::size_t v : br.f) CHECK_FALSE(g.vertices[v].removed);
     check_simple_and_connected(g);
   }
 
   // without radii nothing contains a tip
-  Skeleton_graph g = build(a, b, c, d);
+  Skeleton_graph g = build(br);
   for(auto& v : g.vertices) v.radius = 0;
   CHECK(psi::prune_branches_inside_tubes(g, true) == 0);
 }

@@ -101,8 +101,8 @@ constexpr double loop_graph_distance_ratio = 8;
 /// and outliers make these: a second strand beside a limb, a fork at its end) goes when it
 /// is at most this many radii of its junction long, whatever its direction
 constexpr double tube_spur_radii = 3;
-/// or, longer, when it runs alongside that part: its direction near the tip within 45
-/// degrees of the part's (|cos| >= this), the tip beside it, not beyond one of its ends
+/// or, longer, when it runs alongside that part: its direction near the tip within about 45
+/// degrees of the part's (|cos| >= this), the tip beside it, not at one of its free ends
 constexpr double tube_alongside_cosine = 0.7;
 /// those branches are looked for only on input that was smoothed or had at least this share
 /// of outliers (clean samples have at most a few, 1% in the box leaves 0.5-0.9% found)

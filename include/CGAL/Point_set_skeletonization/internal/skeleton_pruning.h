@@ -242,12 +242,14 @@ inline double distance_to_segment(const Vec3& p, const Vec3& a, const Vec3& b, d
 }
 
 /// whether the tip of branch `b` lies inside the tube (the radius interpolated along each
-/// edge) of an edge off the branch: with `short_branch`, any such edge; otherwise only one
-/// the branch runs alongside, parallel to it near the tip, the tip not beyond the edge's
-/// free end.
+/// edge) of an edge off the branch, the junction's other edges included: with `short_branch`,
+/// any such edge; otherwise only one the branch runs alongside, parallel to it near the tip,
+/// and none whose tube holds the tip at a free end (the loose end of a broken handle, facing
+/// another one).
 inline bool tip_inside_tube(const Skeleton_graph& g, const Pruning_branch& b, bool short_branch,
                             std::vector<char>& on_branch)
 {
+  CGAL_precondition(on_branch.size() == g.size());
   for(std::size_t v : b.path) on_branch[v] = 1;
   const Vec3& tip = g.vertices[b.tip].position;
   // the direction near the tip: from the branch vertex one junction radius back
@@ -260,8 +262,8 @@ inline bool tip_inside_tube(const Skeleton_graph& g, const Pruning_branch& b, bo
     if(walked >= back_length) { back = g.vertices[b.path[i]].position; break; }
   }
   const Vec3 direction = tip - back;
-  bool inside = false;
-  for(std::size_t u = 0; u < g.size() && !inside; ++u)
+  bool inside = false, alongside = false, at_free_end = false;
+  for(std::size_t u = 0; u < g.size(); ++u)
   {
     if(!g.is_alive(u) || on_branch[u]) continue;
     for(std::size_t w : g.adjacency[u])
@@ -272,26 +274,22 @@ inline bool tip_inside_tube(const Skeleton_graph& g, const Pruning_branch& b, bo
       double t;
       const double d = distance_to_segment(tip, pu, pw, t);
       if(!(d < (1 - t) * g.vertices[u].radius + t * g.vertices[w].radius)) continue;
-      if(!short_branch)
-      {
-        if((t <= 0 && g.degree(u) == 1) || (t >= 1 && g.degree(w) == 1)) continue;
-        const Vec3 edge = pw - pu;
-        const double norms = direction.norm() * edge.norm();
-        if(!(norms > 0) || std::abs(direction.dot(edge)) < tube_alongside_cosine * norms) continue;
-      }
       inside = true;
-      break;
+      if((t <= 0 && g.degree(u) == 1) || (t >= 1 && g.degree(w) == 1)) { at_free_end = true; continue; }
+      const Vec3 edge = pw - pu;
+      const double norms = direction.norm() * edge.norm();
+      if(norms > 0 && std::abs(direction.dot(edge)) >= tube_alongside_cosine * norms) alongside = true;
     }
   }
   for(std::size_t v : b.path) on_branch[v] = 0;
-  return inside;
+  return short_branch ? inside : alongside && !at_free_end;
 }
 
 /// removes the terminal branches, hanging from a junction, whose tip lies inside the tube of
 /// another part of the skeleton: those at most `tube_spur_radii` radii of their junction
 /// long, and with `alongside` longer ones that run beside that part (a second strand).
-/// Shortest first, until none is left; returns how many went. Vertices without a radius
-/// contain nothing.
+/// Each round takes the branches by increasing length, re-traced, until a round removes
+/// none; returns how many went. Edges whose ends have no radius contain nothing.
 inline std::size_t prune_branches_inside_tubes(Skeleton_graph& g, bool alongside)
 {
   std::size_t removed = 0;
