@@ -496,13 +496,12 @@ public:
     // closing, so that a second strand beside a limb is not closed into a false loop; again
     // after it, for the spurs at the junctions that the new loops make. Only short branches in
     // the level sets, whose radii across a tree crown are those of whole clumps of twigs.
-    m_stats.tube_pruned_branches = 0;
     const bool disturbed = m_stats.points_smoothed ||
       double(m_stats.outliers) >= Point_set_skeletonization::internal::disturbed_outlier_share * double(m_points.size() + m_stats.outliers);
     const bool prune_tubes = m_options.prune_inside_tubes() && disturbed;
     const bool alongside = !level_sets();
-    if(prune_tubes)
-      m_stats.tube_pruned_branches = Point_set_skeletonization::internal::prune_branches_inside_tubes(m_graph, alongside);
+    m_stats.tube_pruned_branches =
+      prune_tubes ? Point_set_skeletonization::internal::prune_branches_inside_tubes(m_graph, alongside) : 0;
     m_stats.loops_added = 0;
     const Point_set_skeletonization::internal::Inside_test<Geom_traits> test = inside_test();
     // no inside test to guard a loop; level sets have their cycles from the surface
