@@ -474,10 +474,11 @@ public:
     }
     m_stats.objects = objects.size();
     // Without opposite sides the orientation says nothing of inside: every edge counts as
-    // through the air, so that the edges still link vertices of one object only.
+    // through the air (wholly outside), so that the edges still link vertices of one object
+    // only, shortest first.
     Point_set_skeletonization::internal::connect_skeletal_points(
       m_graph, [&](const Vec3& a, const Vec3& b) { return !m_surface_fallback && test.segment_is_inside(a, b); },
-      vertex_object);
+      vertex_object, [&](const Vec3& a, const Vec3& b) { return m_surface_fallback ? 1. : test.outside_share(a, b); });
     end_stage(Stage_graph, 0.88);
   }
 

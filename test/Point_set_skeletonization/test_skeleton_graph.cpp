@@ -433,6 +433,56 @@ TEST_CASE("the guarded EMST defers edges through the air", "[construction]")
   check_simple_and_connected(joined);
 }
 
+TEST_CASE("the guarded EMST takes the edge least outside where nothing inside connects", "[construction]")
+{
+  // Two legs 0.12 apart, joined by a body at the top. Leg A's chain has a gap between its
+  // foot (y <= 0.03) and its upper part (y >= 0.22), and its noisy surface has a hole there
+  // (0.10 < y < 0.12): the way along the leg, 0.19 long, has about a tenth of it outside;
+  // the way across to leg B, 0.12 long, two thirds.
+  std::vector<Vec3> p = {Vec3(0, 0, 0), Vec3(0, 0.03, 0)};
+  for(int i = 0; i <= 9; ++i) p.push_back(Vec3(0, 0.22 + 0.03 * i, 0));
+  for(int i = 0; i <= 16; ++i) p.push_back(Vec3(0.12, 0.03 * i, 0));
+  for(int i = 1; i <= 3; ++i) p.push_back(Vec3(0.03 * i, 0.49, 0));
+  auto outside = [](const Vec3& q) {
+    const bool air = q.x() > 0.02 && q.x() < 0.10 && q.y() < 0.45;
+    const bool hole = q.x() <= 0.02 && q.y() > 0.10 && q.y() < 0.12;
+    return air || hole;
+  };
+  // one sample per 0.005, as the inside test samples once per spacing
+  const psi::Segment_measure share = [&](const Vec3& a, const Vec3& b) {
+    const int samples = int(std::ceil((b - a).norm() / 0.005)) + 1;
+    int n = 0;
+    for(int j = 0; j < samples; ++j) if(outside(a + (double(j) / (samples - 1)) * (b - a))) ++n;
+    return double(n) / samples;
+  };
+  const psi::Segment_test inside = [&](const Vec3& a, const Vec3& b) { return share(a, b) == 0; };
+  const double gap_share = share(p[1], p[2]), across_share = share(p[1], p[13]);
+  REQUIRE(gap_share > 0.05);
+  REQUIRE(gap_share < 0.15);
+  REQUIRE(across_share > 0.5);
+
+  auto edges_across = [&](const Skeleton_graph& g) {
+    std::size_t n = 0;
+    for(const Edge& e : edge_set(g))
+    {
+      const Vec3& a = p[e.first];
+      const Vec3& b = p[e.second];
+      if(std::abs(a.x() - b.x()) > 0.1 && (std::min)(a.y(), b.y()) < 0.45) ++n;
+    }
+    return n;
+  };
+  const std::vector<std::size_t> one_object(p.size(), 0);
+  Skeleton_graph shortest = make_graph(p);
+  psi::connect_skeletal_points(shortest, inside, one_object);
+  CHECK(edges_across(shortest) == 1);   // the foot hangs from the other leg
+  Skeleton_graph least_outside = make_graph(p);
+  psi::connect_skeletal_points(least_outside, inside, one_object, share);
+  CHECK(edges_across(least_outside) == 0);
+  const std::set<Edge> along = edge_set(least_outside);
+  CHECK(along.count(Edge(0, 2)) + along.count(Edge(1, 2)) == 1);   // the foot hangs from its own leg
+  check_simple_and_connected(least_outside);
+}
+
 // ---------------------------------------------------------------------------------------
 // Pruning
 

@@ -30,6 +30,8 @@ namespace internal {
 
 /// `segment_test(a, b)` is true when the segment ab lies inside the shape.
 typedef std::function<bool(const Vec3&, const Vec3&)> Segment_test;
+/// `outside_share(a, b)`: the share of the segment ab that lies outside the shape, in [0, 1].
+typedef std::function<double(const Vec3&, const Vec3&)> Segment_measure;
 
 struct Skeleton_graph
 {

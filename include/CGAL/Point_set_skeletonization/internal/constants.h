@@ -97,6 +97,12 @@ constexpr double region_jump_factor = 3;
 /// than the gap: a real handle, not a fold between two tips of one junction or a fingertip
 /// against the palm
 constexpr double loop_graph_distance_ratio = 8;
+/// where no edge inside connects two parts of the spanning tree, the edges through the air
+/// are ranked by their length with the stretch outside counted this many times: the way along
+/// a noisy limb whose chain has a gap (a tenth of it outside) goes before the shorter way
+/// across to the next limb (half outside); measured: 7 to 11 give the same ground-truth
+/// topologies, 13 loses the stick human at 1% noise, 6 keeps an edge between two hooves
+constexpr double outside_length_weight = 9;
 /// a terminal branch whose tip lies inside the tube of another part of the skeleton (noise
 /// and outliers make these: a second strand beside a limb, a fork at its end) goes when it
 /// is at most this many radii of its junction long, whatever its direction

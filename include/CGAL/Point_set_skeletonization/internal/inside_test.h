@@ -48,9 +48,7 @@ public:
   /// fine (0, m, m/2, 3m/4, ...) so that an outside stretch shows up after few queries.
   bool segment_is_inside(const Vec3& a, const Vec3& b) const
   {
-    const double length = (b - a).norm();
-    const std::size_t samples = (std::max)(std::size_t(2), std::size_t(std::ceil(length / m_spacing)) + 1);
-    const std::size_t last = samples - 1;
+    const std::size_t last = number_of_samples(a, b) - 1;
     std::size_t top = 1;
     while(top < last) top *= 2;
     auto inside_at = [&](std::size_t j)
@@ -62,7 +60,22 @@ public:
     return true;
   }
 
+  /// the share of the same samples that lie outside: 0 for a segment inside, about 1/2 for
+  /// one across the gap between two limbs, a few samples for one along a limb whose noisy
+  /// surface has a gap.
+  double outside_share(const Vec3& a, const Vec3& b) const
+  {
+    const std::size_t samples = number_of_samples(a, b);
+    std::size_t outside = 0;
+    for(std::size_t j = 0; j < samples; ++j)
+      if(!point_is_inside(a + (double(j) / double(samples - 1)) * (b - a))) ++outside;
+    return double(outside) / double(samples);
+  }
+
 private:
+  std::size_t number_of_samples(const Vec3& a, const Vec3& b) const
+  { return (std::max)(std::size_t(2), std::size_t(std::ceil((b - a).norm() / m_spacing)) + 1); }
+
   const Neighbor_search<GT>& m_search;
   const std::vector<Vec3>& m_positions;
   const std::vector<Vec3>& m_normals;

@@ -15,6 +15,7 @@
 // (squared length, smaller index, larger index), which makes the tree unique.
 
 #include <CGAL/Point_set_skeletonization/internal/Disjoint_sets.h>
+#include <CGAL/Point_set_skeletonization/internal/constants.h>
 #include <CGAL/Point_set_skeletonization/internal/Skeleton_graph.h>
 #include <CGAL/Point_set_skeletonization/internal/pipeline_data.h>
 
@@ -25,8 +26,11 @@
 #include <CGAL/assertions.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
+#include <functional>
 #include <numeric>
+#include <queue>
 #include <tuple>
 #include <utility>
 #include <vector>
@@ -136,15 +140,20 @@ inline void emst_candidate_edges(const std::vector<Vec3>& points, std::size_t co
 /// Kruskal on the sorted candidate edges, except that edges whose segment fails
 /// `segment_inside` are only used after all the others (deferred to the end of Kruskal), and
 /// then only between points for which `may_bridge(a, b)` holds (points of one object): the
-/// result is a forest with one tree per object when objects are apart. With a segment test and
-/// a bridge test that always hold, it is the Euclidean minimum spanning tree. The segment test
-/// is evaluated only for edges that would join two components at their turn, which gives the
-/// same tree as testing every edge first.
+/// result is a forest with one tree per object when objects are apart. The deferred edges are
+/// taken in order of their length with the share `outside_share` of it counted
+/// `outside_length_weight` times (when given; else of their length): where a noisy limb
+/// leaves a gap in its own chain, the way along the limb, a few samples out, goes before the
+/// shorter way across the air to the next limb. With a segment
+/// test and a bridge test that always hold, it is the Euclidean minimum spanning tree. The
+/// segment test is evaluated only for edges that would join two components at their turn,
+/// which gives the same tree as testing every edge first.
 template <class Bridge_test>
 std::vector<std::pair<std::size_t, std::size_t> >
 guarded_minimum_spanning_forest(const std::vector<Vec3>& points, const Segment_test& segment_inside,
                                 const Bridge_test& may_bridge,
-                                std::size_t complete_graph_limit = emst_complete_graph_limit)
+                                std::size_t complete_graph_limit = emst_complete_graph_limit,
+                                const Segment_measure& outside_share = Segment_measure())
 {
   const std::size_t n = points.size();
   std::vector<std::pair<std::size_t, std::size_t> > tree;
@@ -162,11 +171,23 @@ guarded_minimum_spanning_forest(const std::vector<Vec3>& points, const Segment_t
     sets.unite(e.a, e.b);
     tree.emplace_back(e.a, e.b);
   }
-  for(std::size_t r : deferred)
+  // The deferred edges by cost, lazily: an edge's share outside is measured only when its
+  // length (a lower bound of its cost) comes up and it still joins two components.
+  typedef std::tuple<double, bool, std::size_t> Entry;   // cost or its bound, exact, rank of the edge
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > queue;
+  for(std::size_t r : deferred) queue.emplace(std::sqrt(edges[r].squared_length), !outside_share, r);
+  while(!queue.empty() && tree.size() + 1 < n)
   {
-    if(tree.size() + 1 >= n) break;
-    const Emst_edge& e = edges[r];
+    const Entry top = queue.top();
+    queue.pop();
+    const Emst_edge& e = edges[std::get<2>(top)];
     if(sets.find(e.a) == sets.find(e.b) || !may_bridge(e.a, e.b)) continue;
+    if(!std::get<1>(top))
+    {
+      const double share = outside_share(points[e.a], points[e.b]);
+      queue.emplace(std::get<0>(top) * (1 + (outside_length_weight - 1) * share), true, std::get<2>(top));
+      continue;
+    }
     sets.unite(e.a, e.b);
     tree.emplace_back(e.a, e.b);
   }
@@ -192,16 +213,19 @@ inline std::vector<Vec3> live_positions(const Skeleton_graph& g, const std::vect
 } // namespace skeleton_graph_construction_impl
 
 /// adds the spanning forest of the live vertices in which edges failing
-/// `segment_inside(a, b)` come after all others, so that touching limbs are not linked
-/// through the air when an inside path exists, and in which such edges only link vertices
-/// of the same object (`object[v]`, by vertex index of `g`).
+/// `segment_inside(a, b)` come after all others (ranked by their length with the stretch
+/// outside, by `outside_share`, weighted), so that touching limbs are not linked through the air when an inside
+/// path exists, and in which such edges only link vertices of the same object (`object[v]`,
+/// by vertex index of `g`).
 inline void connect_skeletal_points(Skeleton_graph& g, const Segment_test& segment_inside,
-                                    const std::vector<std::size_t>& object)
+                                    const std::vector<std::size_t>& object,
+                                    const Segment_measure& outside_share = Segment_measure())
 {
   const std::vector<std::size_t> live = g.live_vertices();
   const std::vector<Vec3> positions = skeleton_graph_construction_impl::live_positions(g, live);
   skeleton_graph_construction_impl::add_tree(g, live, guarded_minimum_spanning_forest(
-    positions, segment_inside, [&](std::size_t a, std::size_t b) { return object[live[a]] == object[live[b]]; }));
+    positions, segment_inside, [&](std::size_t a, std::size_t b) { return object[live[a]] == object[live[b]]; },
+    emst_complete_graph_limit, outside_share));
 }
 
 } // namespace internal
