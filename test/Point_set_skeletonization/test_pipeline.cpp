@@ -14,7 +14,9 @@
 #include "test_shapes.h"
 #include "test_support.h"
 
+#include <algorithm>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <string>
@@ -555,6 +557,36 @@ TEST_CASE("Bundled samples: the ring with arms has a loop, three junctions and t
   check_skeleton_invariants(fist.skeleton, fist.points.size());
   CHECK(fist.topology.cycles == 0);
   CHECK(fist.topology.endpoints >= 3);
+}
+
+TEST_CASE("Noisy and sparse animal clouds: four legs followed to the ground, a head and a tail, no cycle", "[skeleton][real][noise][sparse]")
+{
+  // noisy points of a small dinosaur, a horse and a camel, and the vertices of a coarse horse
+  // mesh: one tree with an end per leg, the head and the tail (the coarse horse has no tail);
+  // where the up axis is known, the four lowest ends are the hooves, within a tenth of the
+  // height of the ground: no leg stops halfway with its lower part hanging from another leg
+  struct Animal { const char* file; std::size_t ends; int up; };
+  const std::vector<Animal> animals = {{"dinopet_noise0.5.xyz", 6, -1}, {"dinopet_gauss0.002.xyz", 6, -1},
+                                       {"dinopet_random0.03.xyz", 6, -1}, {"horse_noise0.25.xyz", 6, 1},
+                                       {"camel_noise5.xyz", 6, 1}, {"horse_sparse.xyz", 5, 2}};
+  for(const Animal& animal : animals)
+  {
+    const Run run(read_xyz(test_support::data_file(animal.file)));
+    INFO(animal.file << ": " << run.topology);
+    check_skeleton_invariants(run.skeleton, run.points.size());
+    CHECK(run.topology.components == 1);
+    CHECK(run.topology.cycles == 0);
+    CHECK(run.topology.endpoints == animal.ends);
+    if(animal.up < 0) continue;
+    double low = std::numeric_limits<double>::infinity(), high = -low;
+    for(const K::Point_3& p : run.points) { low = (std::min)(low, p[animal.up]); high = (std::max)(high, p[animal.up]); }
+    std::vector<double> end_heights;
+    for(auto v : CGAL::make_range(boost::vertices(run.skeleton)))
+      if(boost::degree(v, run.skeleton) == 1) end_heights.push_back((run.skeleton[v].point[animal.up] - low) / (high - low));
+    std::sort(end_heights.begin(), end_heights.end());
+    REQUIRE(end_heights.size() >= 4);
+    CHECK(end_heights[3] < 0.1);
+  }
 }
 
 TEST_CASE("Named parameters: settings, statistics and the seed, as CGAL's named parameters", "[skeleton][generic]")
