@@ -1,7 +1,7 @@
 # Benchmarks: plain executables, not ctest tests. See README.md in this folder.
 add_executable(bench_performance bench_performance.cpp)
 target_link_libraries(bench_performance PRIVATE Point_set_skeletonization)
-# the default data folder is <repo>/../shared/data
+# the default data folder is <repo>/test/Point_set_skeletonization/data
 target_compile_definitions(bench_performance PRIVATE PSS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # the mesh sampler is test code
 target_include_directories(bench_performance PRIVATE ${PROJECT_SOURCE_DIR}/test/Point_set_skeletonization/include)

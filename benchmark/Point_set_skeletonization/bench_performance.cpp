@@ -528,7 +528,7 @@ void usage(const char* self)
 {
   std::cout <<
     "usage: " << self << " [DATA_DIR] [options]\n"
-    "  DATA_DIR            folder of the models (default: <repo>/../shared/data)\n"
+    "  DATA_DIR            folder of the models (default: <repo>/test/Point_set_skeletonization/data)\n"
     "  --models a,b        model names or .off files (default: man,elephant)\n"
     "  --sizes 10k,20k     numbers of points (default: 10k,20k,80k,320k,1M)\n"
     "  --quick             same as --sizes 10k,20k\n"
@@ -1088,7 +1088,7 @@ void print_run(const Run& r)
 // Reads the command line into `options`; returns -1 to go on, or the exit status.
 int parse_options(int argc, char** argv, Options& options)
 {
-  options.data_dir = std::string(PSS_SOURCE_DIR) + "/../shared/data";
+  options.data_dir = std::string(PSS_SOURCE_DIR) + "/test/Point_set_skeletonization/data";
   {
     std::ostringstream command;
     command << base_name(argv[0]);

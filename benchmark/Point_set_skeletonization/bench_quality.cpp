@@ -7,7 +7,7 @@
 // usage: bench_quality [data_folder [output_folder]] [--no-shapes] [--no-models] [--points N]
 //                      [--method level-sets|feature-points] [--outlier-ratio R] [--no-smoothing] [--shape NAME]
 //   --shape       only the ground-truth shapes whose name contains NAME
-//   data_folder   default: <source>/../shared/data
+//   data_folder   default: <source>/test/Point_set_skeletonization/data (the models bundled with the tests)
 //   output_folder default: quality_results
 
 #include <CGAL/Hybrid_feature_point_skeletonization.h>
@@ -165,9 +165,9 @@ void print_row(std::ostream& os, const std::vector<std::string>& cells)
 struct Options
 {
 #ifdef PSS_SOURCE_DIR
-  std::string data_folder = std::string(PSS_SOURCE_DIR) + "/../shared/data";
+  std::string data_folder = std::string(PSS_SOURCE_DIR) + "/test/Point_set_skeletonization/data";
 #else
-  std::string data_folder = "../shared/data";
+  std::string data_folder = "test/Point_set_skeletonization/data";
 #endif
   std::string output_folder = "quality_results";
   bool shapes = true, models = true;
@@ -404,7 +404,7 @@ void run_models(std::ostream& md, const Options& options)
       if(entry.is_regular_file()) files.push_back(entry.path());
   std::sort(files.begin(), files.end());
 
-  md << "## Models of `" << options.data_folder << "`\n\n";
+  md << "## Models of the data folder\n\n";
   md << "Meshes are sampled uniformly by area at " << options.number_of_points << " points (fixed seed); point sets are used as they are. "
         "On meshes, CGAL's `Mean_curvature_flow_skeletonization` (default settings, on the triangulated mesh) runs on the "
         "same model, and both skeletons' centredness is measured on the same sampled points. Topology is the raw "
@@ -435,7 +435,8 @@ int main(int argc, char** argv)
   md << "# Quality results\n\n";
   md << "Produced by `benchmark/Point_set_skeletonization/bench_quality.cpp`. Reproduce from the repository root with\n\n";
   md << "```\ncmake -S . -B build-quality -DCMAKE_BUILD_TYPE=Release && cmake --build build-quality --target bench_quality\n";
-  md << "build-quality/benchmark/Point_set_skeletonization/bench_quality ../shared/data quality_results\n```\n\n";
+  md << "build-quality/benchmark/Point_set_skeletonization/bench_quality DATA quality_results\n```\n\n"
+        "where DATA is a folder of models of CGAL's data set (without it, the models bundled with the tests).\n\n";
   md << "Default `Parameters`, `Parallel_if_available_tag`; times are wall-clock seconds of the whole run "
         "(input checks to correspondence) on a shared 2-core machine, so they are indicative only. "
         "SVGs of every case are written to the output folder.\n\n";

@@ -1,21 +1,22 @@
 #!/bin/sh
 # Makes the figures of the user manual with the package's own program.
 #
-# Usage: doc/Point_set_skeletonization/make_figures.sh [path-to-shared-data]
+# Usage: doc/Point_set_skeletonization/make_figures.sh [MODELS]
 #
 # Runs `skeletonize_point_set --svg` on the bundled examples/Point_set_skeletonization/data/*.xyz
-# and on a few models of the shared data folder (default: ../shared/data relative to the
-# repository root; meshes are read as their vertices), then converts each SVG to a PNG in
+# and on a few models of the folder MODELS (default: the models bundled with the tests,
+# test/Point_set_skeletonization/data; meshes are read as their vertices; the scans of trees
+# and plants are looked for in its subfolder raw/), then converts each SVG to a PNG in
 # doc/Point_set_skeletonization/fig/ with rsvg-convert (Debian package librsvg2-bin).
 # The program is $SKELETONIZE_POINT_SET if set, otherwise the first one found in build/,
-# build-*/ or the current directory's build tree. Models missing from the shared folder are skipped.
+# build-*/ or the current directory's build tree. Models missing from MODELS are skipped.
 # For every run it prints the number of points, the total time and the size of the skeleton.
 set -eu
 
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
-shared=${1:-$root/../shared/data}
-if [ -d "$shared" ]; then shared=$(cd "$shared" && pwd); else echo "warning: no shared data folder $shared"; fi
+models=${1:-$root/test/Point_set_skeletonization/data}
+if [ -d "$models" ]; then models=$(cd "$models" && pwd); else echo "warning: no model folder $models"; fi
 fig="$here/fig"
 data="$root/examples/Point_set_skeletonization/data"
 
@@ -65,15 +66,15 @@ figure torus  "$data/torus.xyz"
 # The same tripod with every literal rule of the paper (Parameters::paper_mode()).
 figure tripod_paper_mode "$data/tripod.xyz" --paper-mode
 
-# Models of the shared data folder: mesh vertices, a scan with normals, missing data.
-figure elephant            "$shared/elephant.off"
-figure elephant_with_holes "$shared/elephant-with-holes.off"
-figure man                 "$shared/man.off"
-figure eight               "$shared/eight.off"
-figure kitten              "$shared/kitten.xyz"
+# Models of CGAL's data set: mesh vertices, a scan with normals, missing data.
+figure elephant            "$models/elephant.off"
+figure elephant_with_holes "$models/elephant-with-holes.off"
+figure man                 "$models/man.off"
+figure eight               "$models/eight.off"
+figure kitten              "$models/kitten.xyz"
 # Raw scans with thin parts, skeletonized from level sets.
-figure tree_lille_2        "$shared/raw/tree_lille_2.xyz"
-figure corn_plant          "$shared/raw/corn_plant.xyz"
+figure tree_lille_2        "$models/raw/tree_lille_2.xyz"
+figure corn_plant          "$models/raw/corn_plant.xyz"
 
 # The picture of the package overview: the front view of the tripod (the first panel of
 # the SVG, at x = y = 10 px, 320 x 344 px).
