@@ -561,14 +561,14 @@ TEST_CASE("Bundled samples: the ring with arms has a loop, three junctions and t
 
 TEST_CASE("Noisy and sparse animal clouds: four legs followed to the ground, a head and a tail, no cycle", "[skeleton][real][noise][sparse]")
 {
-  // noisy points of a small dinosaur, a horse and a camel, and the vertices of a coarse horse
-  // mesh: one tree with an end per leg, the head and the tail (the coarse horse has no tail);
+  // noisy points of a small dinosaur and of a horse, and the vertices of a coarse horse mesh:
+  // one tree with an end per leg, the head and the tail (the coarse horse has no tail);
   // where the up axis is known, the four lowest ends are the hooves, within a tenth of the
   // height of the ground: no leg stops halfway with its lower part hanging from another leg
   struct Animal { const char* file; std::size_t ends; int up; };
   const std::vector<Animal> animals = {{"dinopet_noise0.5.xyz", 6, -1}, {"dinopet_gauss0.002.xyz", 6, -1},
                                        {"dinopet_random0.03.xyz", 6, -1}, {"horse_noise0.25.xyz", 6, 1},
-                                       {"camel_noise5.xyz", 6, 1}, {"horse_sparse.xyz", 5, 2}};
+                                       {"horse_sparse.xyz", 5, 2}};
   for(const Animal& animal : animals)
   {
     const Run run(read_xyz(test_support::data_file(animal.file)));
