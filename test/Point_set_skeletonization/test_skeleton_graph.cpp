@@ -438,7 +438,7 @@ TEST_CASE("the guarded EMST takes the edge least outside where nothing inside co
   // Two legs 0.12 apart, joined by a body at the top. Leg A's chain has a gap between its
   // foot (y <= 0.03) and its upper part (y >= 0.22), and its noisy surface has a hole there
   // (0.10 < y < 0.12): the way along the leg, 0.19 long, has about a tenth of it outside;
-  // the way across to leg B, 0.12 long, two thirds.
+  // the way across to leg B, 0.12 long, more than half.
   std::vector<Vec3> p = {Vec3(0, 0, 0), Vec3(0, 0.03, 0)};
   for(int i = 0; i <= 9; ++i) p.push_back(Vec3(0, 0.22 + 0.03 * i, 0));
   for(int i = 0; i <= 16; ++i) p.push_back(Vec3(0.12, 0.03 * i, 0));

@@ -12,7 +12,8 @@
 // The primary skeletal graph of Section 6. The paper links every point to its nearest
 // point, then repeatedly joins each component to its closest one: that is Boruvka's
 // algorithm, so the graph is the Euclidean minimum spanning tree. Edges are ordered by
-// (squared length, smaller index, larger index), which makes the tree unique.
+// (squared length, smaller index, larger index), which makes the tree unique. The guarded
+// forest below takes the edges that leave the shape last, by a cost of their own.
 
 #include <CGAL/Point_set_skeletonization/internal/Disjoint_sets.h>
 #include <CGAL/Point_set_skeletonization/internal/constants.h>
@@ -144,10 +145,10 @@ inline void emst_candidate_edges(const std::vector<Vec3>& points, std::size_t co
 /// taken in order of their length with the share `outside_share` of it counted
 /// `outside_length_weight` times (when given; else of their length): where a noisy limb
 /// leaves a gap in its own chain, the way along the limb, a few samples out, goes before the
-/// shorter way across the air to the next limb. With a segment
-/// test and a bridge test that always hold, it is the Euclidean minimum spanning tree. The
-/// segment test is evaluated only for edges that would join two components at their turn,
-/// which gives the same tree as testing every edge first.
+/// shorter way across the air to the next limb. With a segment test and a bridge test that
+/// always hold, it is the Euclidean minimum spanning tree. The segment test is evaluated only
+/// for edges that would join two components at their turn, which gives the same tree as
+/// testing every edge first.
 template <class Bridge_test>
 std::vector<std::pair<std::size_t, std::size_t> >
 guarded_minimum_spanning_forest(const std::vector<Vec3>& points, const Segment_test& segment_inside,
@@ -173,7 +174,7 @@ guarded_minimum_spanning_forest(const std::vector<Vec3>& points, const Segment_t
   }
   // The deferred edges by cost, lazily: an edge's share outside is measured only when its
   // length (a lower bound of its cost) comes up and it still joins two components.
-  typedef std::tuple<double, bool, std::size_t> Entry;   // cost or its bound, exact, rank of the edge
+  typedef std::tuple<double, bool, std::size_t> Entry;   // cost or its bound, exact, edge rank
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > queue;
   for(std::size_t r : deferred) queue.emplace(std::sqrt(edges[r].squared_length), !outside_share, r);
   while(!queue.empty() && tree.size() + 1 < n)
@@ -185,6 +186,7 @@ guarded_minimum_spanning_forest(const std::vector<Vec3>& points, const Segment_t
     if(!std::get<1>(top))
     {
       const double share = outside_share(points[e.a], points[e.b]);
+      CGAL_assertion(share >= 0 && share <= 1);   // else the length is no lower bound of the cost
       queue.emplace(std::get<0>(top) * (1 + (outside_length_weight - 1) * share), true, std::get<2>(top));
       continue;
     }
