@@ -101,7 +101,7 @@ constexpr double loop_graph_distance_ratio = 8;
 /// are ranked by their length with the stretch outside counted this many times: the way along
 /// a noisy limb whose chain has a gap (a tenth of it outside) goes before the shorter way
 /// across to the next limb (half outside); measured: 7 to 11 give the same ground-truth
-/// topologies, 13 loses the stick human at 1% noise, 6 keeps an edge between two hooves
+/// topologies, 13 loses the stick human at 1% noise, 5 keeps an edge between two hooves
 constexpr double outside_length_weight = 9;
 /// a terminal branch whose tip lies inside the tube of another part of the skeleton (noise
 /// and outliers make these: a second strand beside a limb, a fork at its end) goes when it
