@@ -474,11 +474,13 @@ public:
     }
     m_stats.objects = objects.size();
     // Without opposite sides the orientation says nothing of inside: every edge counts as
-    // through the air (wholly outside), so that the edges still link vertices of one object
-    // only, shortest first.
-    Point_set_skeletonization::internal::connect_skeletal_points(
+    // through the air, so that the edges still link vertices of one object only, shortest
+    // first (no share outside to weigh).
+    const psi::Segment_measure outside_share = m_surface_fallback ? psi::Segment_measure()
+      : psi::Segment_measure([&](const Vec3& a, const Vec3& b) { return test.outside_share(a, b); });
+    psi::connect_skeletal_points(
       m_graph, [&](const Vec3& a, const Vec3& b) { return !m_surface_fallback && test.segment_is_inside(a, b); },
-      vertex_object, [&](const Vec3& a, const Vec3& b) { return m_surface_fallback ? 1. : test.outside_share(a, b); });
+      vertex_object, outside_share);
     end_stage(Stage_graph, 0.88);
   }
 

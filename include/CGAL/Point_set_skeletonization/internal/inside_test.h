@@ -51,8 +51,7 @@ public:
     const std::size_t last = number_of_samples(a, b) - 1;
     std::size_t top = 1;
     while(top < last) top *= 2;
-    auto inside_at = [&](std::size_t j)
-    { return point_is_inside(a + (double(j) / double(last)) * (b - a)); };
+    auto inside_at = [&](std::size_t j) { return point_is_inside(sample(a, b, j, last)); };
     if(!inside_at(0) || !inside_at(last)) return false;
     for(std::size_t stride = top; stride >= 2; stride /= 2)
       for(std::size_t j = stride / 2; j < last; j += stride)  // the odd multiples of stride / 2
@@ -68,13 +67,16 @@ public:
     const std::size_t samples = number_of_samples(a, b);
     std::size_t outside = 0;
     for(std::size_t j = 0; j < samples; ++j)
-      if(!point_is_inside(a + (double(j) / double(samples - 1)) * (b - a))) ++outside;
+      if(!point_is_inside(sample(a, b, j, samples - 1))) ++outside;
     return double(outside) / double(samples);
   }
 
 private:
+  // one sample per spacing, both ends included
   std::size_t number_of_samples(const Vec3& a, const Vec3& b) const
   { return (std::max)(std::size_t(2), std::size_t(std::ceil((b - a).norm() / m_spacing)) + 1); }
+  static Vec3 sample(const Vec3& a, const Vec3& b, std::size_t j, std::size_t last)
+  { return a + (double(j) / double(last)) * (b - a); }
 
   const Neighbor_search<GT>& m_search;
   const std::vector<Vec3>& m_positions;

@@ -216,9 +216,9 @@ inline std::vector<Vec3> live_positions(const Skeleton_graph& g, const std::vect
 
 /// adds the spanning forest of the live vertices in which edges failing
 /// `segment_inside(a, b)` come after all others (ranked by their length with the stretch
-/// outside, by `outside_share`, weighted), so that touching limbs are not linked through the air when an inside
-/// path exists, and in which such edges only link vertices of the same object (`object[v]`,
-/// by vertex index of `g`).
+/// outside, by `outside_share`, weighted), so that touching limbs are not linked through the
+/// air when an inside path exists, and in which such edges only link vertices of the same
+/// object (`object[v]`, by vertex index of `g`).
 inline void connect_skeletal_points(Skeleton_graph& g, const Segment_test& segment_inside,
                                     const std::vector<std::size_t>& object,
                                     const Segment_measure& outside_share = Segment_measure())
