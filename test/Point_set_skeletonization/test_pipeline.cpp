@@ -589,6 +589,23 @@ TEST_CASE("Noisy and sparse animal clouds: four legs followed to the ground, a h
   }
 }
 
+TEST_CASE("A street tree from a laser scan: one tree from the base of the trunk", "[skeleton][real][thin]")
+{
+  // a dense branch passes others within a spacing, though no point's nearest neighbours
+  // cross to them: the level sets still see one object
+  const Run tree(read_xyz(test_support::data_file("tree_lille_11.xyz")));
+  INFO(tree.topology);
+  check_skeleton_invariants(tree.skeleton, tree.points.size());
+  CHECK(tree.skeletonization->statistics().level_sets);
+  CHECK(tree.topology.components == 1);
+  CHECK(tree.topology.cycles == 0);
+  // the trunk is followed down to the ground: the lowest vertex within 2% of the height
+  double low = std::numeric_limits<double>::infinity(), high = -low, lowest_vertex = low;
+  for(const K::Point_3& p : tree.points) { low = (std::min)(low, p.z()); high = (std::max)(high, p.z()); }
+  for(auto v : CGAL::make_range(boost::vertices(tree.skeleton))) lowest_vertex = (std::min)(lowest_vertex, tree.skeleton[v].point.z());
+  CHECK(lowest_vertex - low < 0.02 * (high - low));
+}
+
 TEST_CASE("Named parameters: settings, statistics and the seed, as CGAL's named parameters", "[skeleton][generic]")
 {
   const Points points = to_points(capsule_union(y_arms(1, 5, 4, 3), 6000).points);

@@ -18,6 +18,7 @@
 #include <CGAL/Point_set_skeletonization/internal/objects.h>
 #include <CGAL/Point_set_skeletonization/internal/inside_test.h>
 #include <CGAL/Point_set_skeletonization/internal/correspondence.h>
+#include <CGAL/Point_set_skeletonization/internal/level_set_skeleton.h>
 
 #include <CGAL/Simple_cartesian.h>
 
@@ -1254,4 +1255,39 @@ TEST_CASE("Correspondence: each point goes to the geodesically nearest source, u
   const std::vector<std::size_t> old_to_new{0, 0, 1, 2};
   const std::vector<std::size_t> v = psi::vertices_of_centroids(3, skeletal, graph_vertex, old_to_new);
   CHECK(v == std::vector<std::size_t>{2, psi::no_index, 2});
+}
+
+TEST_CASE("the surface graph joins parts closer than its link length that no neighbour list crosses", "[level sets]")
+{
+  // Three rows of points 0.1 apart: row B 0.25 from row A at its first point and diverging
+  // slowly, row C 1 from row B. Each point's
+  // neighbour list holds only points of its own row (as on a densely scanned branch that
+  // passes another): rows A and B lie within 3 spacings of each other and are one part,
+  // joined by their closest pair; row C, 10 spacings away, stays apart.
+  std::vector<Vec3> p;
+  const std::size_t row = 20;
+  for(int r = 0; r < 3; ++r)
+    for(std::size_t i = 0; i < row; ++i)
+      p.push_back(Vec3(0.1 * double(i), r == 0 ? 0 : (r == 1 ? 0.25 + 0.001 * double(i) : 1.25), 0));
+  psi::Neighbor_lists neighbors;
+  neighbors.k = 2;
+  for(std::size_t i = 0; i < p.size(); ++i)
+  {
+    const std::size_t first = i - i % row, last = first + row - 1;
+    const std::size_t a = i == first ? i + 2 : i - 1, b = i == last ? i - 2 : i + 1;
+    neighbors.indices.push_back(a);
+    neighbors.indices.push_back(b);
+  }
+  const std::vector<double> spacing(p.size(), 0.1);
+  const psi::Surface_graph g = psi::make_surface_graph(p, neighbors, spacing, 2, 3);
+  std::vector<std::pair<std::size_t, std::size_t> > between;
+  for(std::size_t i = 0; i < g.size(); ++i)
+    for(std::size_t e = g.offsets[i]; e < g.offsets[i + 1]; ++e)
+      if(i / row != g.targets[e] / row) between.emplace_back(i, g.targets[e]);
+  // one link, both ways, between the closest points of rows A and B: their first points
+  REQUIRE(between.size() == 2);
+  CHECK(between[0] == std::make_pair(std::size_t(0), row));
+  CHECK(between[1] == std::make_pair(row, std::size_t(0)));
+  // every edge is at most 3 spacings long
+  for(double length : g.lengths) CHECK(length <= 0.3);
 }
