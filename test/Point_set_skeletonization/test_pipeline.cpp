@@ -368,8 +368,9 @@ TEST_CASE("A thin plate: the thin-part warning and level sets give a curve acros
 
 TEST_CASE("A single-view scan (hippo1.ply): the thin-part warning and level sets give one tree per object", "[skeleton][thin][real]")
 {
-  // a scanned hippo seen from one side: a height field in five pieces (the legs are cut off
-  // by occlusion), no opposite side anywhere
+  // a scanned hippo seen from one side, no opposite side anywhere: a height field in two
+  // pieces, the rear leg cut off by occlusion and the rest (the front leg's strip, sparse,
+  // lies within three of its spacings of the body, which is no gap)
   CGAL::Point_set_3<K::Point_3> input;
   REQUIRE(CGAL::IO::read_point_set(test_support::data_file("hippo1.ply"), input));
   Points points(input.points().begin(), input.points().end());
@@ -378,8 +379,8 @@ TEST_CASE("A single-view scan (hippo1.ply): the thin-part warning and level sets
   CHECK(st.thin_part_warning);
   CHECK(st.level_sets);
   CHECK_FALSE(st.surface_fallback);
-  CHECK(st.objects == 5);
-  CHECK(run.topology.components == 5);
+  CHECK(st.objects == 2);
+  CHECK(run.topology.components == 2);
   CHECK(run.topology.cycles == 0);
   check_skeleton_invariants(run.skeleton, run.points.size(), st.objects);
 }
@@ -599,11 +600,15 @@ TEST_CASE("A street tree from a laser scan: one tree from the base of the trunk"
   CHECK(tree.skeletonization->statistics().level_sets);
   CHECK(tree.topology.components == 1);
   CHECK(tree.topology.cycles == 0);
-  // the trunk is followed down to the ground: the lowest vertex within 2% of the height
-  double low = std::numeric_limits<double>::infinity(), high = -low, lowest_vertex = low;
+  // the trunk is followed down to the ground: the lowest vertex is an end within 2% of the
+  // height of the lowest point
+  double low = std::numeric_limits<double>::infinity(), high = -low;
   for(const K::Point_3& p : tree.points) { low = (std::min)(low, p.z()); high = (std::max)(high, p.z()); }
-  for(auto v : CGAL::make_range(boost::vertices(tree.skeleton))) lowest_vertex = (std::min)(lowest_vertex, tree.skeleton[v].point.z());
-  CHECK(lowest_vertex - low < 0.02 * (high - low));
+  auto lowest = *boost::vertices(tree.skeleton).first;
+  for(auto v : CGAL::make_range(boost::vertices(tree.skeleton)))
+    if(tree.skeleton[v].point.z() < tree.skeleton[lowest].point.z()) lowest = v;
+  CHECK(boost::degree(lowest, tree.skeleton) == 1);
+  CHECK(tree.skeleton[lowest].point.z() - low < 0.02 * (high - low));
 }
 
 TEST_CASE("Named parameters: settings, statistics and the seed, as CGAL's named parameters", "[skeleton][generic]")

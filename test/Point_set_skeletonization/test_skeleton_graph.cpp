@@ -1259,35 +1259,58 @@ TEST_CASE("Correspondence: each point goes to the geodesically nearest source, u
 
 TEST_CASE("the surface graph joins parts closer than its link length that no neighbour list crosses", "[level sets]")
 {
-  // Three rows of points 0.1 apart: row B 0.25 from row A at its first point and diverging
-  // slowly, row C 1 from row B. Each point's
-  // neighbour list holds only points of its own row (as on a densely scanned branch that
-  // passes another): rows A and B lie within 3 spacings of each other and are one part,
-  // joined by their closest pair; row C, 10 spacings away, stays apart.
+  // Rows of points along x, each point's neighbour list holding only its two neighbours along
+  // its own row (as on a densely scanned branch that passes another). Row r rises by r / 1000
+  // per point, so that the closest pair of two rows is their first points.
+  struct Row { std::size_t count; double step, y; };
   std::vector<Vec3> p;
-  const std::size_t row = 20;
-  for(int r = 0; r < 3; ++r)
-    for(std::size_t i = 0; i < row; ++i)
-      p.push_back(Vec3(0.1 * double(i), r == 0 ? 0 : (r == 1 ? 0.25 + 0.001 * double(i) : 1.25), 0));
-  psi::Neighbor_lists neighbors;
-  neighbors.k = 2;
-  for(std::size_t i = 0; i < p.size(); ++i)
+  std::vector<std::size_t> row_of;
+  auto graph_of = [&](const std::vector<Row>& rows)
   {
-    const std::size_t first = i - i % row, last = first + row - 1;
-    const std::size_t a = i == first ? i + 2 : i - 1, b = i == last ? i - 2 : i + 1;
-    neighbors.indices.push_back(a);
-    neighbors.indices.push_back(b);
-  }
-  const std::vector<double> spacing(p.size(), 0.1);
-  const psi::Surface_graph g = psi::make_surface_graph(p, neighbors, spacing, 2, 3);
-  std::vector<std::pair<std::size_t, std::size_t> > between;
-  for(std::size_t i = 0; i < g.size(); ++i)
-    for(std::size_t e = g.offsets[i]; e < g.offsets[i + 1]; ++e)
-      if(i / row != g.targets[e] / row) between.emplace_back(i, g.targets[e]);
-  // one link, both ways, between the closest points of rows A and B: their first points
-  REQUIRE(between.size() == 2);
-  CHECK(between[0] == std::make_pair(std::size_t(0), row));
-  CHECK(between[1] == std::make_pair(row, std::size_t(0)));
-  // every edge is at most 3 spacings long
-  for(double length : g.lengths) CHECK(length <= 0.3);
+    p.clear();
+    row_of.clear();
+    psi::Neighbor_lists neighbors;
+    neighbors.k = 2;
+    std::vector<double> spacing;
+    for(std::size_t r = 0; r < rows.size(); ++r)
+    {
+      const std::size_t first = p.size(), last = first + rows[r].count - 1;
+      for(std::size_t i = 0; i < rows[r].count; ++i)
+      {
+        p.push_back(Vec3(rows[r].step * double(i), rows[r].y + 0.001 * double(r * i), 0));
+        spacing.push_back(rows[r].step);
+        row_of.push_back(r);
+        neighbors.indices.push_back(i == 0 ? first + 2 : first + i - 1);
+        neighbors.indices.push_back(first + i == last ? last - 2 : first + i + 1);
+      }
+    }
+    return psi::make_surface_graph(p, neighbors, spacing, 2, 3);
+  };
+  // the links between rows, as (point, point, length)
+  auto links_between = [&](const psi::Surface_graph& g)
+  {
+    std::vector<std::tuple<std::size_t, std::size_t, double> > links;
+    for(std::size_t i = 0; i < g.size(); ++i)
+      for(std::size_t e = g.offsets[i]; e < g.offsets[i + 1]; ++e)
+        if(i < g.targets[e] && row_of[i] != row_of[g.targets[e]])
+          links.emplace_back(i, g.targets[e], (p[i] - p[g.targets[e]]).norm());
+    return links;
+  };
+
+  // Three rows with points 0.1 apart: row B 0.25 from row A (2.5 spacings), row C 10
+  // spacings from row B. A and B are one part, joined once, by their closest pair; C stays
+  // apart.
+  auto links = links_between(graph_of({{20, 0.1, 0}, {20, 0.1, 0.25}, {20, 0.1, 1.25}}));
+  REQUIRE(links.size() == 1);
+  CHECK(std::get<0>(links[0]) == 0);
+  CHECK(std::get<1>(links[0]) == 20);
+  CHECK(std::get<2>(links[0]) == Approx(0.25));
+
+  // A sparse row (spacing 0.3, the largest part) 0.5 from a dense one (spacing 0.05): within
+  // 3 times the larger spacing, though 10 times the dense row's, so they are one part.
+  links = links_between(graph_of({{30, 0.3, 0}, {10, 0.05, 0.5}}));
+  REQUIRE(links.size() == 1);
+  CHECK(std::get<0>(links[0]) == 0);
+  CHECK(std::get<1>(links[0]) == 30);
+  CHECK(std::get<2>(links[0]) == Approx(0.5));
 }

@@ -98,38 +98,49 @@ struct Surface_graph
   std::size_t size() const { return offsets.empty() ? 0 : offsets.size() - 1; }
 };
 
-/// adds to `edges` (both directions) the shortest links that join the parts of the graph lying
-/// within `link_factor` spacings of each other, a spanning tree of them: the `k` nearest
-/// neighbours of a point can all lie on its own side of a contact (a dense branch passing
-/// another one spacing away), which is no gap.
+/// adds to `edges` (both directions) the shortest links that join the parts of the graph
+/// lying within `link_factor` times the larger spacing of two of their points, a minimum
+/// spanning forest of them: the `k` nearest neighbours of a point can all lie on its own side
+/// of a contact (a dense branch passing another one spacing away), which is no gap.
 inline void bridge_parts(const std::vector<Vec3>& positions, const std::vector<double>& spacing, double link_factor,
                          std::vector<std::pair<std::size_t, std::size_t> >& edges)
 {
   const std::size_t n = positions.size();
+  if(n == 0) return;
   Disjoint_sets parts(n);
   for(const auto& e : edges) parts.unite(e.first, e.second);
   std::vector<std::size_t> part_size(n, 0);
   for(std::size_t i = 0; i < n; ++i) ++part_size[parts.find(i)];
   const std::size_t largest = std::size_t(std::max_element(part_size.begin(), part_size.end()) - part_size.begin());
   if(part_size[largest] == n) return;
-  // candidate links from the points of every part but the largest
-  const Position_search search(positions);
+  // Each candidate pair is found from the end with the larger spacing: the points of the
+  // smaller parts search all points, those of the largest part search the smaller parts.
+  std::vector<std::size_t> smaller;
+  for(std::size_t i = 0; i < n; ++i) if(parts.find(i) != largest) smaller.push_back(i);
+  const Position_search all(positions), smaller_parts(positions, smaller);
   std::vector<std::tuple<double, std::size_t, std::size_t> > candidates;
   std::vector<std::size_t> near;
+  auto add = [&](std::size_t i, std::size_t j)
+  {
+    if(parts.find(i) != parts.find(j))
+      candidates.emplace_back((positions[i] - positions[j]).norm(), (std::min)(i, j), (std::max)(i, j));
+  };
+  for(std::size_t i : smaller)
+  {
+    all.within_radius(positions[i], link_factor * spacing[i], near);
+    for(std::size_t j : near) add(i, j);
+  }
   for(std::size_t i = 0; i < n; ++i)
   {
-    const std::size_t r = parts.find(i);
-    if(r == largest) continue;
-    search.within_radius(positions[i], link_factor * spacing[i], near);
-    for(std::size_t j : near)
-      if(parts.find(j) != r) candidates.emplace_back((positions[i] - positions[j]).norm(), (std::min)(i, j), (std::max)(i, j));
+    if(parts.find(i) != largest) continue;
+    smaller_parts.within_radius(positions[i], link_factor * spacing[i], near);
+    for(std::size_t j : near) add(i, smaller[j]);
   }
   std::sort(candidates.begin(), candidates.end());
   for(const auto& c : candidates)
   {
     const std::size_t i = std::get<1>(c), j = std::get<2>(c);
-    if(parts.find(i) == parts.find(j)) continue;
-    parts.unite(i, j);
+    if(!parts.unite(i, j)) continue;
     edges.emplace_back(i, j);
     edges.emplace_back(j, i);
   }
@@ -137,7 +148,7 @@ inline void bridge_parts(const std::vector<Vec3>& positions, const std::vector<d
 
 /// the first `k` cached neighbours of each point, made symmetric, without the edges longer than
 /// `link_factor` times the larger spacing of their ends (jumps across a gap; the larger, so
-/// that a change of density is not a gap).
+/// that a change of density is not a gap), with the links that join its parts closer than that.
 inline Surface_graph make_surface_graph(const std::vector<Vec3>& positions, const Neighbor_lists& neighbors,
                                         const std::vector<double>& spacing, std::size_t k, double link_factor)
 {
