@@ -543,6 +543,14 @@ Points read_xyz(const std::string& path)
   return points;
 }
 
+// the lowest and highest coordinates of the points along the axis `up`
+std::pair<double, double> height_range(const Points& points, int up)
+{
+  double low = std::numeric_limits<double>::infinity(), high = -low;
+  for(const K::Point_3& p : points) { low = (std::min)(low, p[up]); high = (std::max)(high, p[up]); }
+  return std::make_pair(low, high);
+}
+
 TEST_CASE("Bundled samples: the ring with arms has a loop, three junctions and three limbs, the fist is a hard case", "[skeleton][real]")
 {
   // the sample of the Quick start and of the program
@@ -579,8 +587,8 @@ TEST_CASE("Noisy and sparse animal clouds: four legs followed to the ground, a h
     CHECK(run.topology.cycles == 0);
     CHECK(run.topology.endpoints == animal.ends);
     if(animal.up < 0) continue;
-    double low = std::numeric_limits<double>::infinity(), high = -low;
-    for(const K::Point_3& p : run.points) { low = (std::min)(low, p[animal.up]); high = (std::max)(high, p[animal.up]); }
+    const std::pair<double, double> height = height_range(run.points, animal.up);
+    const double low = height.first, high = height.second;
     std::vector<double> end_heights;
     for(auto v : CGAL::make_range(boost::vertices(run.skeleton)))
       if(boost::degree(v, run.skeleton) == 1) end_heights.push_back((run.skeleton[v].point[animal.up] - low) / (high - low));
@@ -602,8 +610,8 @@ TEST_CASE("A street tree from a laser scan: one tree from the base of the trunk"
   CHECK(tree.topology.cycles == 0);
   // the trunk is followed down to the ground: the lowest vertex is an end within 2% of the
   // height of the lowest point
-  double low = std::numeric_limits<double>::infinity(), high = -low;
-  for(const K::Point_3& p : tree.points) { low = (std::min)(low, p.z()); high = (std::max)(high, p.z()); }
+  const std::pair<double, double> height = height_range(tree.points, 2);
+  const double low = height.first, high = height.second;
   auto lowest = *boost::vertices(tree.skeleton).first;
   for(auto v : CGAL::make_range(boost::vertices(tree.skeleton)))
     if(tree.skeleton[v].point.z() < tree.skeleton[lowest].point.z()) lowest = v;
