@@ -232,12 +232,14 @@ bool run_shape_case(std::ostream& md, const Options& options, const Ground_truth
   if(!run.ok)
   {
     print_row(md, {shape.name(), perturbation.name(), std::to_string(input.points.size()), fixed(run.seconds, 2),
-                   "-", "error: " + run.error + " (" + expected + ")", "no", "-", "-", "-"});
+                   "-", "error: " + run.error + " (" + expected + ")", "no", "-", "-", "-", "-"});
     std::cerr << name << ": " << run.error << "; " << describe(run.statistics) << std::endl;
     return false;
   }
   const Ground_truth::Skeleton_errors errors = Ground_truth::compare_to_ground_truth(shape, run.skeleton);
   const double c = PSS::centredness(clean.points, CGAL::Identity_property_map<Point>(), run.skeleton);
+  const std::pair<std::size_t, std::size_t> found = Ground_truth::tubes_found(
+    shape, errors, 2 * Ground_truth::internal::average_spacing<K>(clean.points));
   std::string topology = Ground_truth::to_string(errors.topology) + " (" + expected + ")";
   if(errors.junction_vertices != errors.topology.junctions)
     topology += ", " + std::to_string(errors.junction_vertices) + " junction vertices";
@@ -245,7 +247,8 @@ bool run_shape_case(std::ostream& md, const Options& options, const Ground_truth
                  std::to_string(boost::num_vertices(run.skeleton)) + "/" + std::to_string(boost::num_edges(run.skeleton)),
                  topology, errors.topology_matches ? "yes" : "**no**", fixed(c, 3),
                  fixed(errors.mean_skeleton_to_curves, 3) + " / " + fixed(errors.max_skeleton_to_curves, 2),
-                 fixed(errors.mean_curves_to_skeleton, 3) + " / " + fixed(errors.max_curves_to_skeleton, 2)});
+                 fixed(errors.mean_curves_to_skeleton, 3) + " / " + fixed(errors.max_curves_to_skeleton, 2),
+                 std::to_string(found.first) + "/" + std::to_string(found.second)});
   write_svg(fs::path(options.output_folder) / (file_stem(name) + ".svg"), input.points, run.skeleton,
             name + ": " + Ground_truth::to_string(errors.topology) + ", centredness " + fixed(c, 3));
   std::cerr << name << ": " << fixed(run.seconds, 2) << " s, " << Ground_truth::to_string(errors.topology)
@@ -258,11 +261,13 @@ void run_shape_suite(std::ostream& md, const Options& options)
   md << "## Ground-truth suite (" << options.number_of_points << " points before perturbation)\n\n";
   md << "Topology is C/E/J/L = components / endpoints / junctions / independent cycles; junctions joined by a branch "
         "shorter than twice the local radius count as one (`Ground_truth::skeleton_topology`). "
-        "Distances are relative to the local tube radius r. Centredness (Section 7.2 of the paper, "
+        "Distances are relative to the local tube radius r. \"Tubes found\" counts the tubes at least two point "
+        "spacings in radius (spacing of the clean sample) with three quarters of their centre curve within r of "
+        "the skeleton (`Ground_truth::tubes_found`). Centredness (Section 7.2 of the paper, "
         "`PSS::centredness` with default options) is measured against the clean sample.\n\n";
   print_row(md, {"shape", "perturbation", "points", "time (s)", "V/E", "topology (expected)", "ok", "centredness",
-                 "skel→curve mean/max (r)", "curve→skel mean/max (r)"});
-  print_row(md, {"---", "---", "---:", "---:", "---:", "---", "---", "---:", "---:", "---:"});
+                 "skel→curve mean/max (r)", "curve→skel mean/max (r)", "tubes found"});
+  print_row(md, {"---", "---", "---:", "---:", "---:", "---", "---", "---:", "---:", "---:", "---:"});
   std::size_t matches = 0, total = 0;
   for(const Ground_truth::Shape<K>& shape : Ground_truth::all_shapes<K>())
   {

@@ -434,6 +434,29 @@ TEST_CASE("Ground truth: the exact centre curves lie inside, one radius from the
   }
 }
 
+TEST_CASE("Ground truth: a tube is found when the skeleton follows three quarters of its centre curve", "[quality][ground_truth]")
+{
+  const Shape shape = GT_shapes::thin_tree<K>();
+  const std::vector<std::vector<Point> > curves = shape.centre_curves();
+  REQUIRE(curves.size() == 31);
+  // the whole tree, then the tree without its 16 twigs, whose curves leave from their parents' tips
+  const GT_shapes::Skeleton_errors whole = GT_shapes::compare_to_ground_truth(shape, polyline_skeleton(curves));
+  CHECK(GT_shapes::tubes_found(shape, whole, 0.) == std::make_pair(std::size_t(31), std::size_t(31)));
+  const std::vector<std::vector<Point> > without_twigs(curves.begin(), curves.begin() + 15);
+  const GT_shapes::Skeleton_errors bare = GT_shapes::compare_to_ground_truth(shape, polyline_skeleton(without_twigs));
+  CHECK(GT_shapes::tubes_found(shape, bare, 0.) == std::make_pair(std::size_t(15), std::size_t(31)));
+  for(std::size_t t = 15; t < 31; ++t) CHECK(bare.tube_reached[t] < 0.1);
+  // the radius bound leaves the twigs (radius 0.072) out of the count
+  CHECK(GT_shapes::tubes_found(shape, bare, 0.1) == std::make_pair(std::size_t(15), std::size_t(15)));
+  // half of each twig: below three quarters
+  std::vector<std::vector<Point> > half = without_twigs;
+  for(std::size_t t = 15; t < 31; ++t)
+    half.push_back({curves[t].front(), CGAL::midpoint(curves[t].front(), curves[t].back())});
+  const GT_shapes::Skeleton_errors halves = GT_shapes::compare_to_ground_truth(shape, polyline_skeleton(half));
+  for(std::size_t t = 15; t < 31; ++t) CHECK(std::abs(halves.tube_reached[t] - 0.5) < 0.1);
+  CHECK(GT_shapes::tubes_found(shape, halves, 0.).first == 15);
+}
+
 TEST_CASE("Ground truth: perturbations remove, move and add what they say", "[quality][ground_truth]")
 {
   const Shape shape = GT_shapes::y_shape<K>();
@@ -598,6 +621,23 @@ TEST_CASE("Quality: centredness >= 0.90 on the other clean tube shapes", "[quali
 TEST_CASE("Quality: centredness >= 0.90 on the clean binary tree", "[quality][pipeline]")
 {
   check_clean_shape(GT_shapes::binary_tree<K>(), 20000);
+}
+
+TEST_CASE("Quality: a thin tree scanned from one side, exact topology and every branch of two spacings or more", "[quality][pipeline][thin]")
+{
+  // its twigs are 1.5 spacings thick, the branches of the level before 2.1; the sample of the
+  // quality suite (seed 1)
+  const Shape shape = GT_shapes::thin_tree<K>();
+  const Sample clean = GT_shapes::sample_surface(shape, 20000, 1);
+  const double h = GT_shapes::internal::average_spacing<K>(clean.points);
+  const Sample input = GT_shapes::single_view_scan(clean);
+  const Quality_run run(shape, input, clean);
+  const std::pair<std::size_t, std::size_t> found = GT_shapes::tubes_found(shape, run.errors, 2 * h);
+  INFO(run.report() << "; tubes of radius >= 2h found " << found.first << "/" << found.second);
+  CHECK(run.errors.topology_matches);
+  CHECK(found.second == 15);
+  CHECK(found.first == found.second);
+  CHECK(GT_shapes::tubes_found(shape, run.errors, 0.).first == shape.tubes().size());
 }
 
 TEST_CASE("Quality: the Y keeps its topology under 0.3% noise, 20% removal and 20% missing patches", "[quality][pipeline]")

@@ -87,6 +87,7 @@ struct Skeleton_errors
   double max_skeleton_to_curves = 0;  // largest such distance
   double mean_curves_to_skeleton = 0; // mean over points along the centre curves of the distance to the skeleton (its edges)
   double max_curves_to_skeleton = 0;  // largest such distance
+  std::vector<double> tube_reached;   // per tube of the shape, the share of its centre-curve points within one local radius of the skeleton
   Topology topology;                  // the topology of the skeleton (junction clusters: see `skeleton_topology()`)
   std::size_t junction_vertices = 0;  // the vertices of degree at least 3
   bool topology_matches = false;      // whether `topology` equals the shape's expected topology
@@ -97,7 +98,8 @@ struct Skeleton_errors
 // The skeleton-to-curves distances are measured from every vertex; the curves-to-skeleton
 // distances from points at most a quarter of the smallest tube radius apart along the reference
 // centre curves, to the nearest edge (or vertex, if there is no edge) of the skeleton. Both are
-// divided by the local radius of the shape at the curve point involved. Junctions closer than
+// divided by the local radius of the shape at the curve point involved; the curve points of each
+// tube within one local radius of the skeleton give `tube_reached`. Junctions closer than
 // twice the local radius merge (see `skeleton_topology()`). An empty skeleton gives infinite
 // distances and a zero topology.
 //
@@ -139,21 +141,53 @@ Skeleton_errors compare_to_ground_truth(const Shape<GT>& shape, const Skeleton<G
       if(v < w) edges.emplace_back(v, w);
   double smallest_radius = (std::numeric_limits<double>::max)();
   for(const Tube<GT>& t : shape.tubes()) smallest_radius = (std::min)(smallest_radius, t.radius);
-  const std::vector<std::pair<typename GT::Point_3, double> > samples = shape.sample_centre_curves(0.25 * smallest_radius);
-  for(const auto& s : samples)
+  std::size_t samples = 0;
+  for(const std::vector<typename GT::Point_3>& curve : shape.centre_curves())
   {
-    const Vec3 p = PSSI::to_vec3(traits, s.first);
-    double best = (std::numeric_limits<double>::max)();
-    if(edges.empty())
-      for(const Vec3& v : vertices) best = (std::min)(best, (p - v).norm());
-    for(const auto& e : edges)
-      best = (std::min)(best, internal::distance_to_segment(p, vertices[e.first], vertices[e.second]));
-    const double relative = best / s.second;
-    errors.mean_curves_to_skeleton += relative;
-    errors.max_curves_to_skeleton = (std::max)(errors.max_curves_to_skeleton, relative);
+    std::size_t reached = 0, count = 0;
+    for(std::size_t s = 0; s + 1 < curve.size(); ++s)
+    {
+      const Vec3 a = PSSI::to_vec3(traits, curve[s]), b = PSSI::to_vec3(traits, curve[s + 1]);
+      const std::size_t pieces = (std::max)(std::size_t(1), std::size_t(std::ceil((b - a).norm() / (0.25 * smallest_radius))));
+      for(std::size_t k = 0; k < pieces + (s + 2 == curve.size() ? 1 : 0); ++k, ++count)
+      {
+        const Vec3 p = a + (double(k) / double(pieces)) * (b - a);
+        double best = (std::numeric_limits<double>::max)();
+        if(edges.empty())
+          for(const Vec3& v : vertices) best = (std::min)(best, (p - v).norm());
+        for(const auto& e : edges)
+          best = (std::min)(best, internal::distance_to_segment(p, vertices[e.first], vertices[e.second]));
+        const double relative = best / shape.local_radius(PSSI::to_point(traits, p));
+        reached += relative <= 1;
+        errors.mean_curves_to_skeleton += relative;
+        errors.max_curves_to_skeleton = (std::max)(errors.max_curves_to_skeleton, relative);
+      }
+    }
+    samples += count;
+    errors.tube_reached.push_back(count > 0 ? double(reached) / double(count) : 0.);
   }
-  if(!samples.empty()) errors.mean_curves_to_skeleton /= double(samples.size());
+  if(samples > 0) errors.mean_curves_to_skeleton /= double(samples);
   return errors;
+}
+
+// returns the number of tubes of `shape` of radius at least `min_radius`, and how many of them
+// the skeleton follows: at least three quarters of the tube's centre curve within one local
+// radius of the skeleton (a branch that the skeleton misses keeps only the part of its curve
+// inside its parent).
+// shape: the ground truth
+// errors: the errors of a skeleton of `shape`, from `compare_to_ground_truth()`
+// min_radius: the smallest radius of the tubes counted
+template <class GT>
+std::pair<std::size_t, std::size_t> tubes_found(const Shape<GT>& shape, const Skeleton_errors& errors, double min_radius)
+{
+  std::size_t found = 0, counted = 0;
+  for(std::size_t t = 0; t < shape.tubes().size(); ++t)
+  {
+    if(shape.tubes()[t].radius < min_radius) continue;
+    ++counted;
+    if(t < errors.tube_reached.size() && errors.tube_reached[t] >= 0.75) ++found;
+  }
+  return std::make_pair(found, counted);
 }
 
 } // namespace Ground_truth

@@ -703,13 +703,55 @@ Shape<GT> binary_tree()
   return Shape<GT>("binary tree", tubes, Topology{1, 9, 7, 0});
 }
 
+// returns a slender tree with four levels of branching, thin enough that its twigs are 1.5
+// point spacings thick at 20000 points: a trunk of length 4 and radius 0.3 along z, then
+// branches whose lengths shrink by 0.8 and radii by 0.7 at each level (the twigs, of radius
+// 0.072, are 1.5 spacings thick; the branches of the level before, 2.1 spacings). Each branch
+// leaves its parent at ±32°, in a plane turned by 90° from its parent's (the branches of a
+// level lie far apart: more than 7 times the sum of their radii).
+// Expected topology: 1 component, 17 endpoints (16 twigs and the root), 15 junctions, no cycle.
+template <class GT>
+Shape<GT> thin_tree()
+{
+  typedef internal::Vec3 Vec3;
+  std::vector<Tube<GT> > tubes;
+  const double spread = 32 * internal::pi / 180;
+  auto to_p = [](const Vec3& v) { return internal::make_point<GT>(v[0], v[1], v[2]); };
+  double length = 4, radius = 0.3;
+  Tube<GT> trunk;
+  trunk.radius = radius;
+  trunk.centre = {to_p(Vec3(0, 0, 0)), to_p(Vec3(0, 0, length))};
+  tubes.push_back(trunk);
+  struct Node { Vec3 tip, direction, side; };
+  std::vector<Node> level = {{Vec3(0, 0, length), Vec3(0, 0, 1), Vec3(1, 0, 0)}};
+  for(int depth = 0; depth < 4; ++depth)
+  {
+    length *= 0.8;
+    radius *= 0.7;
+    std::vector<Node> next;
+    for(const Node& node : level)
+      for(int sign = -1; sign <= 1; sign += 2)
+      {
+        const Vec3 d = (std::cos(spread) * node.direction + sign * std::sin(spread) * node.side).normalized();
+        Tube<GT> t;
+        t.radius = radius;
+        const Vec3 tip = node.tip + length * d;
+        t.centre = {to_p(node.tip), to_p(tip)};
+        tubes.push_back(t);
+        next.push_back({tip, d, d.cross(node.side).normalized()});
+      }
+    level = next;
+  }
+  return Shape<GT>("thin tree", tubes, Topology{1, 17, 15, 0});
+}
+
 // returns every shape of the quality suite: capped cylinder, bent tube, helix, Y,
-// 5-arm star, torus, genus 2, stick human and binary tree.
+// 5-arm star, torus, genus 2, stick human, binary tree and thin tree.
 template <class GT>
 std::vector<Shape<GT> > all_shapes()
 {
   return {capped_cylinder<GT>(), bent_tube<GT>(), helix<GT>(), y_shape<GT>(), star<GT>(),
-          torus<GT>(), genus_two<GT>(), stick_human<GT>(), binary_tree<GT>()};
+          torus<GT>(), genus_two<GT>(), stick_human<GT>(), binary_tree<GT>(), thin_tree<GT>()};
 }
 
 } // namespace Ground_truth
