@@ -58,6 +58,7 @@
 #include <unistd.h>
 
 #include "mesh_sampling.h"
+#include "ground_truth_shapes.h"
 
 #ifndef PSS_SOURCE_DIR
 #define PSS_SOURCE_DIR "."
@@ -240,7 +241,11 @@ std::string now_string()
 }
 
 // ---------------------------------------------------------------------------------------------
-// input: a closed triangle mesh, sampled uniformly by area (test_support::sample_mesh)
+// input: a closed triangle mesh, sampled uniformly by area (test_support::sample_mesh), or the
+// model `synthetic_tree`: the thin tree of the quality suite, a trunk and four levels of
+// branches sampled directly (Ground_truth::sample_surface)
+
+const std::string synthetic_tree = "thin-tree";
 
 bool read_mesh(const std::string& path, Mesh& mesh)
 {
@@ -366,12 +371,19 @@ int child_main(int argc, char** argv)
   const double noise = std::atof(argv[8]);
   if(timeout > 0) ::alarm(timeout);  // SIGALRM ends a run that takes too long
 
-  Mesh mesh;
-  if(!read_mesh(path, mesh)) { std::cout << "error cannot read " << path << "\n"; return EXIT_FAILURE; }
-  if(method == "mcf") return run_mcf(mesh);
-
-  std::vector<Point_3> points = test_support::sample_mesh(mesh, n, seed);
-  mesh.clear();
+  std::vector<Point_3> points;
+  if(path == synthetic_tree)
+  {
+    if(method == "mcf") { std::cout << "error no mesh (a synthetic point sample)\n"; return EXIT_FAILURE; }
+    points = Ground_truth::sample_surface(Ground_truth::thin_tree<K>(), n, seed).points;
+  }
+  else
+  {
+    Mesh mesh;
+    if(!read_mesh(path, mesh)) { std::cout << "error cannot read " << path << "\n"; return EXIT_FAILURE; }
+    if(method == "mcf") return run_mcf(mesh);
+    points = test_support::sample_mesh(mesh, n, seed);
+  }
   if(noise > 0) points = with_noise(points, noise, seed);
   if(method == "seq") return run_ours<CGAL::Sequential_tag>(points, orientation_step);
 #ifdef CGAL_LINKED_WITH_TBB
@@ -529,7 +541,8 @@ void usage(const char* self)
   std::cout <<
     "usage: " << self << " [DATA_DIR] [options]\n"
     "  DATA_DIR            folder of the models (default: <repo>/test/Point_set_skeletonization/data)\n"
-    "  --models a,b        model names or .off files (default: man,elephant)\n"
+    "  --models a,b        model names or .off files, or thin-tree (the quality suite's synthetic tree)\n"
+    "                      (default: man,elephant)\n"
     "  --sizes 10k,20k     numbers of points (default: 10k,20k,80k,320k,1M)\n"
     "  --quick             same as --sizes 10k,20k\n"
     "  --repeat N          run each configuration N times, keep the fastest (default 1)\n"
@@ -812,7 +825,7 @@ void write_markdown(std::ostream& out, const Options& options, const Results& re
 
 struct Series
 {
-  std::string label, color, dash, marker;  // marker: circle or square
+  std::string label, color, dash, marker;  // marker: circle, square or triangle
   std::vector<std::pair<double, double> > xy;
 };
 
@@ -930,6 +943,9 @@ void write_marker(std::ostream& out, const std::string& kind, double x, double y
 {
   if(kind == "square")
     out << "<rect x=\"" << x - 4 << "\" y=\"" << y - 4 << "\" width=\"8\" height=\"8\" fill=\"" << color << "\"/>\n";
+  else if(kind == "triangle")
+    out << "<path d=\"M " << x << " " << y - 5 << " L " << x + 5 << " " << y + 4 << " L " << x - 5 << " " << y + 4
+        << " Z\" fill=\"" << color << "\"/>\n";
   else if(kind == "diamond")
     out << "<path d=\"M " << x << " " << y - 6 << " L " << x + 6 << " " << y << " L " << x << " " << y + 6 << " L " << x - 6 << " " << y
         << " Z\" fill=\"" << color << "\" stroke=\"black\" stroke-width=\"0.5\"/>\n";
@@ -1003,15 +1019,15 @@ void write_plot(const std::string& file, const Options& options, const Results& 
                 const std::map<std::string, std::size_t>& mesh_vertices)
 {
   std::vector<Series> series;
-  const char* const markers[] = {"circle", "square"};
-  const char* const dashes[] = {"", "7,4"};
+  const char* const markers[] = {"circle", "square", "triangle"};
+  const char* const dashes[] = {"", "7,4", "2,3"};
   std::vector<std::pair<std::string, std::pair<double, double> > > points;
   for(std::size_t m = 0; m < options.models.size(); ++m)
   {
     const std::string& model = options.models[m];
-    Series seq{model + ": ours, sequential", "#1f77b4", dashes[m % 2], markers[m % 2], {}};
-    Series par{model + ": ours, parallel", "#ff7f0e", dashes[m % 2], markers[m % 2], {}};
-    Series cgal{model + ": CGAL stages only (seq)", "#2ca02c", dashes[m % 2], markers[m % 2], {}};
+    Series seq{model + ": ours, sequential", "#1f77b4", dashes[m % 3], markers[m % 3], {}};
+    Series par{model + ": ours, parallel", "#ff7f0e", dashes[m % 3], markers[m % 3], {}};
+    Series cgal{model + ": CGAL stages only (seq)", "#2ca02c", dashes[m % 3], markers[m % 3], {}};
     for(std::size_t n : options.sizes)
     {
       const Run* s = results.find(model, n, "seq");
@@ -1143,6 +1159,14 @@ bool read_models(const Options& options, std::vector<std::string>& names, std::v
 {
   for(const std::string& model : options.models)
   {
+    if(model == synthetic_tree)
+    {
+      names.push_back(model);
+      paths.push_back(model);
+      std::cout << model << ": the thin tree of the quality suite (Ground_truth::thin_tree), sampled without a mesh"
+                << " (MCF will be skipped)\n";
+      continue;
+    }
     const std::string path = mesh_path_of(options, model);
     Mesh mesh;
     if(!read_mesh(path, mesh)) { std::cerr << "cannot read " << path << " (give the data folder as first argument)\n"; return false; }
