@@ -1020,7 +1020,7 @@ void write_plot(const std::string& file, const Options& options, const Results& 
 {
   std::vector<Series> series;
   const char* const markers[] = {"circle", "square", "triangle"};
-  const char* const dashes[] = {"", "7,4", "2,3"};
+  const char* const dashes[] = {"", "7,4", "10,3,2,3"};
   std::vector<std::pair<std::string, std::pair<double, double> > > points;
   for(std::size_t m = 0; m < options.models.size(); ++m)
   {
@@ -1231,7 +1231,7 @@ bool run_model(const std::string& self, const Options& options, const std::strin
                 << s->vertices << " / " << p->vertices << " vertices)" << std::endl;
     }
   }
-  if(options.mcf)
+  if(options.mcf && path != synthetic_tree)
   {
     results.runs.push_back(best_run(self, options, name, path, 0, "mcf"));
     print_run(results.runs.back());

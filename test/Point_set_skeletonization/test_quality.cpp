@@ -444,6 +444,7 @@ TEST_CASE("Ground truth: a tube is found when the skeleton follows three quarter
   CHECK(GT_shapes::tubes_found(shape, whole, 0.) == std::make_pair(std::size_t(31), std::size_t(31)));
   const std::vector<std::vector<Point> > without_twigs(curves.begin(), curves.begin() + 15);
   const GT_shapes::Skeleton_errors bare = GT_shapes::compare_to_ground_truth(shape, polyline_skeleton(without_twigs));
+  REQUIRE(bare.tube_reached.size() == 31);
   CHECK(GT_shapes::tubes_found(shape, bare, 0.) == std::make_pair(std::size_t(15), std::size_t(31)));
   for(std::size_t t = 15; t < 31; ++t) CHECK(bare.tube_reached[t] < 0.1);
   // the radius bound leaves the twigs (radius 0.072) out of the count
@@ -453,6 +454,7 @@ TEST_CASE("Ground truth: a tube is found when the skeleton follows three quarter
   for(std::size_t t = 15; t < 31; ++t)
     half.push_back({curves[t].front(), CGAL::midpoint(curves[t].front(), curves[t].back())});
   const GT_shapes::Skeleton_errors halves = GT_shapes::compare_to_ground_truth(shape, polyline_skeleton(half));
+  REQUIRE(halves.tube_reached.size() == 31);
   for(std::size_t t = 15; t < 31; ++t) CHECK(std::abs(halves.tube_reached[t] - 0.5) < 0.1);
   CHECK(GT_shapes::tubes_found(shape, halves, 0.).first == 15);
 }
@@ -625,7 +627,7 @@ TEST_CASE("Quality: centredness >= 0.90 on the clean binary tree", "[quality][pi
 
 TEST_CASE("Quality: a thin tree scanned from one side, exact topology and every branch of two spacings or more", "[quality][pipeline][thin]")
 {
-  // its twigs are 1.5 spacings thick, the branches of the level before 2.1; the sample of the
+  // its twigs are 1.5 spacings in radius, the branches of the level before 2.1; the sample of the
   // quality suite (seed 1)
   const Shape shape = GT_shapes::thin_tree<K>();
   const Sample clean = GT_shapes::sample_surface(shape, 20000, 1);

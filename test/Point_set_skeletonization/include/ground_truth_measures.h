@@ -87,7 +87,7 @@ struct Skeleton_errors
   double max_skeleton_to_curves = 0;  // largest such distance
   double mean_curves_to_skeleton = 0; // mean over points along the centre curves of the distance to the skeleton (its edges)
   double max_curves_to_skeleton = 0;  // largest such distance
-  std::vector<double> tube_reached;   // per tube of the shape, the share of its centre-curve points within one local radius of the skeleton
+  std::vector<double> tube_reached;   // per tube of the shape, the share of its centre-curve points within one local radius of the skeleton (empty for an empty skeleton)
   Topology topology;                  // the topology of the skeleton (junction clusters: see `skeleton_topology()`)
   std::size_t junction_vertices = 0;  // the vertices of degree at least 3
   bool topology_matches = false;      // whether `topology` equals the shape's expected topology

@@ -703,12 +703,12 @@ Shape<GT> binary_tree()
   return Shape<GT>("binary tree", tubes, Topology{1, 9, 7, 0});
 }
 
-// returns a slender tree with four levels of branching, thin enough that its twigs are 1.5
-// point spacings thick at 20000 points: a trunk of length 4 and radius 0.3 along z, then
-// branches whose lengths shrink by 0.8 and radii by 0.7 at each level (the twigs, of radius
-// 0.072, are 1.5 spacings thick; the branches of the level before, 2.1 spacings). Each branch
-// leaves its parent at ±32°, in a plane turned by 90° from its parent's (the branches of a
-// level lie far apart: more than 7 times the sum of their radii).
+// returns a slender tree with four levels of branching, thin enough that its twigs have a
+// radius of 1.5 point spacings at 20000 points: a trunk of length 4 and radius 0.3 along z,
+// then branches whose lengths shrink by 0.8 and radii by 0.7 at each level (the twigs, of
+// radius 0.072, are 1.5 spacings in radius; the branches of the level before, 2.1). Each
+// branch leaves its parent at ±32°, in a plane turned by 90° from its parent's; tubes that do
+// not share an end are more than 7 times the sum of their radii apart.
 // Expected topology: 1 component, 17 endpoints (16 twigs and the root), 15 junctions, no cycle.
 template <class GT>
 Shape<GT> thin_tree()
