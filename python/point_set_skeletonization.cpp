@@ -201,6 +201,7 @@ const std::vector<Setting>& settings()
     enum_setting<PSS::Pruning_rule>("pruning_rule", &P::pruning_rule, &P::pruning_rule),
     value_setting<bool>("prune_needs_junction", &P::prune_needs_junction, &P::prune_needs_junction),
     value_setting<bool>("prune_inside_tubes", &P::prune_inside_tubes, &P::prune_inside_tubes),
+    value_setting<bool>("complete_thin_parts", &P::complete_thin_parts, &P::complete_thin_parts),
     enum_setting<PSS::Skeleton_method>("skeleton_method", &P::skeleton_method, &P::skeleton_method),
     value_setting<bool>("close_loops", &P::close_loops, &P::close_loops),
     value_setting<bool>("surface_fallback", &P::surface_fallback, &P::surface_fallback),
@@ -415,6 +416,7 @@ py::dict statistics_dict(const PSS::Statistics& st)
   d["skeletal_points_outside"] = st.skeletal_points_outside;
   d["pruned_branches"] = st.pruned_branches;
   d["tube_pruned_branches"] = st.tube_pruned_branches;
+  d["thin_parts_added"] = st.thin_parts_added;
   d["merged_junctions"] = st.merged_junctions;
   d["loops_added"] = st.loops_added;
   d["smoothed_vertices"] = st.smoothed_vertices;

@@ -200,6 +200,8 @@ std::vector<Setting> settings()
        [](PSS::Parameters& p, bool v) { p.prune_needs_junction(v); });
   flag("prune-inside-tubes", "remove branches whose tip lies inside the tube of another part", d.prune_inside_tubes(),
        [](PSS::Parameters& p, bool v) { p.prune_inside_tubes(v); });
+  flag("complete-thin-parts", "give the parts that the skeleton does not reach (thin branches) a skeleton of their own", d.complete_thin_parts(),
+       [](PSS::Parameters& p, bool v) { p.complete_thin_parts(v); });
   choice("skeleton-method", "how the skeleton is made: the paper's feature points, level sets of geodesic distance (thin parts, one-sided scans), or automatic: level sets where the paper's pairing fails",
          std::map<std::string, PSS::Skeleton_method>{{"automatic", PSS::Skeleton_method::Automatic}, {"feature-points", PSS::Skeleton_method::Feature_points}, {"level-sets", PSS::Skeleton_method::Level_sets}},
          d.skeleton_method(), [](PSS::Parameters& p, PSS::Skeleton_method v) { p.skeleton_method(v); });
@@ -285,6 +287,7 @@ void print_statistics(const PSS::Statistics& st)
             << "spectral clusters K = " << st.spectral_clusters << ", groups " << st.groups
             << (st.spectral_subsampled ? " (subsampled)" : "") << ", skeletal points " << st.skeletal_points << "\n"
             << "graph: pruned branches " << st.pruned_branches << ", inside other tubes " << st.tube_pruned_branches
+            << ", thin parts added " << st.thin_parts_added
             << ", merged junctions " << st.merged_junctions
             << ", loops added " << st.loops_added << ", smoothed vertices " << st.smoothed_vertices << "\n"
             << "skeleton: " << st.skeleton_vertices << " vertices, " << st.skeleton_edges << " edges, "

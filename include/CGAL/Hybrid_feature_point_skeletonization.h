@@ -45,6 +45,7 @@
 #include <CGAL/Point_set_skeletonization/internal/inside_test.h>
 #include <CGAL/Point_set_skeletonization/internal/correspondence.h>
 #include <CGAL/Point_set_skeletonization/internal/level_set_skeleton.h>
+#include <CGAL/Point_set_skeletonization/internal/thin_part_completion.h>
 
 #include <CGAL/Default.h>
 #include <CGAL/Iterator_range.h>
@@ -493,6 +494,18 @@ public:
     begin_stage("refinement");
     m_stats.pruned_branches = Point_set_skeletonization::internal::prune_skeleton(
       m_graph, m_options.pruning_threshold(), m_options.pruning_rule(), m_options.prune_needs_junction());
+    // After the pruning, so that a stub that it removed does not hide the branch it began.
+    m_thin_part_vertex.clear();
+    if(m_options.complete_thin_parts() && !level_sets() && !m_surface_fallback)
+    {
+      namespace psi = Point_set_skeletonization::internal;
+      const psi::Thin_part_statistics thin = psi::add_thin_parts(
+        m_graph, m_positions, m_neighbors, m_spacing, m_stats.average_spacing,
+        psi::Level_set_settings(m_options, true, false),
+        [this](const Vec3& x) { return (m_positions[m_search->nearest(psi::to_point(m_traits, x))] - x).norm(); },
+        psi::Thin_part_settings(), m_thin_part_vertex);
+      m_stats.thin_parts_added = thin.added;
+    }
     m_stats.merged_junctions = Point_set_skeletonization::internal::merge_junctions(m_graph);
     // Where the input was noisy (smoothed) or had outliers: on clean input a short branch
     // against another part is a real one, a finger curled against the palm. Before loop
@@ -545,11 +558,15 @@ public:
     fill_missing_radii(skeleton);
 
     // every input point, through its distinct point, to one vertex
-    const std::vector<std::size_t> vertex_of_point = level_sets() ? band_vertices(old_to_new, vertex_positions)
+    std::vector<std::size_t> vertex_of_point = level_sets() ? band_vertices(old_to_new, vertex_positions)
       : psi::assign_points_to_vertices(
       m_positions, m_neighbors, m_shift.centroids,
       psi::vertices_of_centroids(m_shift.centroids.size(), m_skeletal_points, m_graph_vertex_of_skeletal_point, old_to_new),
       vertex_positions);
+    // the points of an added thin part belong to its vertices
+    for(std::size_t i = 0; i < m_thin_part_vertex.size(); ++i)
+      if(m_thin_part_vertex[i] != psi::no_index && old_to_new[m_thin_part_vertex[i]] != psi::no_index)
+        vertex_of_point[i] = old_to_new[m_thin_part_vertex[i]];
     for(std::size_t i = 0; i < m_input_to_internal.size(); ++i)
       skeleton[vertex_of_point[m_input_to_internal[i]]].correspondence.push_back(i);
 
@@ -937,6 +954,7 @@ private:
   Point_set_skeletonization::internal::Spectral_clustering_result m_spectral;
   std::vector<Point_set_skeletonization::internal::Skeletal_point> m_skeletal_points;
   std::vector<std::size_t> m_graph_vertex_of_skeletal_point;   // no_index: left out
+  std::vector<std::size_t> m_thin_part_vertex;   // per internal point: the graph vertex of its added thin part, or no_index
   Point_set_skeletonization::internal::Skeleton_graph m_graph;
   std::vector<std::size_t> m_band_vertex;   // level sets: the graph vertex of each distinct point
 };

@@ -149,6 +149,8 @@ TEST_CASE("Parameters default to the paper's Table 1", "[parameters]")
   CHECK_FALSE(paper.surface_fallback());
   CHECK(p.prune_inside_tubes());
   CHECK_FALSE(paper.prune_inside_tubes());
+  CHECK(p.complete_thin_parts());
+  CHECK_FALSE(paper.complete_thin_parts());
 }
 
 TEST_CASE("Every setting refuses a value outside its range, in every build type", "[parameters]")

@@ -642,6 +642,68 @@ TEST_CASE("Quality: a thin tree scanned from one side, exact topology and every 
   CHECK(GT_shapes::tubes_found(shape, run.errors, 0.).first == shape.tubes().size());
 }
 
+namespace {
+
+// the share of the points drawn on the tubes [first, last) of `shape` whose skeleton vertex lies
+// within `radii` radii of the tube's centre curve
+double share_near_own_tube(const Shape& shape, const Sample& sample, const Skeleton& skeleton,
+                           std::size_t first, std::size_t last, double radii)
+{
+  std::vector<std::size_t> vertex_of(sample.points.size(), 0);
+  for(auto v : CGAL::make_range(boost::vertices(skeleton)))
+    for(std::size_t i : skeleton[v].correspondence) vertex_of[i] = std::size_t(v);
+  std::size_t near = 0, count = 0;
+  for(std::size_t i = 0; i < sample.points.size(); ++i)
+  {
+    const std::size_t t = sample.tubes[i];
+    if(t < first || t >= last) continue;
+    ++count;
+    near += shape.distance_to_tube_centre(t, skeleton[vertex_of[i]].point) <= radii * shape.tubes()[t].radius;
+  }
+  return count > 0 ? double(near) / double(count) : 0.;
+}
+
+} // namespace
+
+TEST_CASE("Quality: a complete thin tree, its twigs found from the points that the skeleton does not reach", "[quality][pipeline][thin]")
+{
+  // the twigs (the last 16 tubes) are 1.5 spacings in radius: the paper's stages give them no
+  // centroid, and the thick rest of the tree keeps the paper's skeleton
+  const Shape shape = GT_shapes::thin_tree<K>();
+  const Sample clean = GT_shapes::sample_surface(shape, 20000, 1);
+  const double h = GT_shapes::internal::average_spacing<K>(clean.points);
+  const Quality_run run(shape, clean, clean);
+  const PSS::Statistics& statistics = run.skeletonization->statistics();
+  INFO(run.report() << "; thin parts added " << statistics.thin_parts_added);
+  CHECK_FALSE(statistics.level_sets);
+  CHECK(statistics.thin_parts_added >= 1);
+  CHECK(run.errors.topology_matches);
+  CHECK(GT_shapes::tubes_found(shape, run.errors, 2 * h).first == 15);
+  CHECK(GT_shapes::tubes_found(shape, run.errors, 0.).first == 31);
+  // the points of the twigs belong to vertices on their twig (3 radii: 4.5 spacings)
+  const double on_twigs = share_near_own_tube(shape, clean, run.skeleton, 15, 31, 3);
+  CHECK(on_twigs >= 0.9);
+  CHECK(run.centredness >= 0.8);
+
+  // without the stage: twigs missing, and their points on the vertices of their parents
+  const Quality_run without(shape, clean, clean, PSS::Parameters().complete_thin_parts(false));
+  INFO("without: " << without.report());
+  CHECK(without.skeletonization->statistics().thin_parts_added == 0);
+  CHECK(GT_shapes::tubes_found(shape, without.errors, 0.).first < 31);
+  CHECK(share_near_own_tube(shape, clean, without.skeleton, 15, 31, 3) < on_twigs - 0.1);
+}
+
+TEST_CASE("Quality: thick shapes get no thin part", "[quality][pipeline][thin]")
+{
+  for(const Shape& shape : {GT_shapes::stick_human<K>(), GT_shapes::genus_two<K>(), GT_shapes::binary_tree<K>()})
+  {
+    const Sample clean = GT_shapes::sample_surface(shape, 20000, 1);
+    const Quality_run run(shape, clean, clean);
+    INFO(shape.name() << ": " << run.report());
+    CHECK(run.skeletonization->statistics().thin_parts_added == 0);
+  }
+}
+
 TEST_CASE("Quality: the Y keeps its topology under 0.3% noise, 20% removal and 20% missing patches", "[quality][pipeline]")
 {
   const Shape shape = GT_shapes::y_shape<K>();

@@ -387,6 +387,19 @@ public:
   /// sets `prune_inside_tubes()` and returns `*this`.
   Parameters& prune_inside_tubes(bool v) { m_prune_inside_tubes = v; return *this; }
 
+  /// whether the parts of the input that the paper's skeleton does not reach get a skeleton of
+  /// their own, made from level sets of their points and joined to it where their points touch
+  /// the reached ones: branches too thin for cross-section centroids (a spacing or two in
+  /// radius) on a shape that is thick elsewhere. A part counts when its points lie farther
+  /// than three local radii (plus two spacings) from the skeleton, there are at least 50 of
+  /// them, and their skeleton is at least four of its radii long and goes away from the
+  /// skeleton. Applied after the pruning, when the paper's stages make the skeleton
+  /// (`Statistics::thin_parts_added`). Not in the paper.
+  /// %Default: `true` (`false` in paper mode).
+  bool complete_thin_parts() const { return m_complete_thin_parts; }
+  /// sets `complete_thin_parts()` and returns `*this`.
+  Parameters& complete_thin_parts(bool v) { m_complete_thin_parts = v; return *this; }
+
   /// how the skeleton is made: from the paper's feature points, or from level sets of the
   /// geodesic distance on the points (pruning, junction merging and smoothing follow in both).
   /// `Automatic` runs the paper's stages up to the centroids and takes the level sets when the
@@ -535,6 +548,7 @@ public:
      .pruning_rule(Point_set_skeletonization::Pruning_rule::Paper)
      .prune_needs_junction(false)
      .prune_inside_tubes(false)
+     .complete_thin_parts(false)
      .surface_fallback(false)
      .outlier_ratio(0)
      .point_smoothing(Point_set_skeletonization::Point_smoothing::Never)
@@ -575,6 +589,7 @@ private:
   Point_set_skeletonization::Pruning_rule m_pruning_rule = Point_set_skeletonization::Pruning_rule::Terminal_branches;
   bool m_prune_needs_junction = true;
   bool m_prune_inside_tubes = true;
+  bool m_complete_thin_parts = true;
   Point_set_skeletonization::Skeleton_method m_method = Point_set_skeletonization::Skeleton_method::Automatic;
   bool m_close_loops = true;
   bool m_surface_fallback = true;
