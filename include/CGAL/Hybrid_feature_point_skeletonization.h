@@ -499,7 +499,7 @@ public:
     if(m_options.complete_thin_parts() && !level_sets() && !m_surface_fallback)
     {
       namespace psi = Point_set_skeletonization::internal;
-      const psi::Thin_part_statistics thin = psi::add_thin_parts(
+      const psi::Thin_part_statistics thin = psi::add_thin_parts<ConcurrencyTag>(
         m_graph, m_positions, m_neighbors, m_spacing, m_stats.average_spacing,
         psi::Level_set_settings(m_options, true, false),
         [this](const Vec3& x) { return (m_positions[m_search->nearest(psi::to_point(m_traits, x))] - x).norm(); },

@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <set>
 #include <sstream>
@@ -649,7 +650,8 @@ namespace {
 double share_near_own_tube(const Shape& shape, const Sample& sample, const Skeleton& skeleton,
                            std::size_t first, std::size_t last, double radii)
 {
-  std::vector<std::size_t> vertex_of(sample.points.size(), 0);
+  const std::size_t none = (std::numeric_limits<std::size_t>::max)();
+  std::vector<std::size_t> vertex_of(sample.points.size(), none);
   for(auto v : CGAL::make_range(boost::vertices(skeleton)))
     for(std::size_t i : skeleton[v].correspondence) vertex_of[i] = std::size_t(v);
   std::size_t near = 0, count = 0;
@@ -658,7 +660,7 @@ double share_near_own_tube(const Shape& shape, const Sample& sample, const Skele
     const std::size_t t = sample.tubes[i];
     if(t < first || t >= last) continue;
     ++count;
-    near += shape.distance_to_tube_centre(t, skeleton[vertex_of[i]].point) <= radii * shape.tubes()[t].radius;
+    near += vertex_of[i] != none && shape.distance_to_tube_centre(t, skeleton[vertex_of[i]].point) <= radii * shape.tubes()[t].radius;
   }
   return count > 0 ? double(near) / double(count) : 0.;
 }
@@ -678,12 +680,11 @@ TEST_CASE("Quality: a complete thin tree, its twigs found from the points that t
   CHECK_FALSE(statistics.level_sets);
   CHECK(statistics.thin_parts_added >= 1);
   CHECK(run.errors.topology_matches);
-  CHECK(GT_shapes::tubes_found(shape, run.errors, 2 * h).first == 15);
+  CHECK(GT_shapes::tubes_found(shape, run.errors, 2 * h) == std::make_pair(std::size_t(15), std::size_t(15)));
   CHECK(GT_shapes::tubes_found(shape, run.errors, 0.).first == 31);
   // the points of the twigs belong to vertices on their twig (3 radii: 4.5 spacings)
   const double on_twigs = share_near_own_tube(shape, clean, run.skeleton, 15, 31, 3);
   CHECK(on_twigs >= 0.9);
-  CHECK(run.centredness >= 0.8);
 
   // without the stage: twigs missing, and their points on the vertices of their parents
   const Quality_run without(shape, clean, clean, PSS::Parameters().complete_thin_parts(false));
@@ -691,6 +692,8 @@ TEST_CASE("Quality: a complete thin tree, its twigs found from the points that t
   CHECK(without.skeletonization->statistics().thin_parts_added == 0);
   CHECK(GT_shapes::tubes_found(shape, without.errors, 0.).first < 31);
   CHECK(share_near_own_tube(shape, clean, without.skeleton, 15, 31, 3) < on_twigs - 0.1);
+  // the added twigs, from level sets, are centred about as well as the rest
+  CHECK(run.centredness >= without.centredness - 0.02);
 }
 
 TEST_CASE("Quality: thick shapes get no thin part", "[quality][pipeline][thin]")

@@ -388,13 +388,14 @@ public:
   Parameters& prune_inside_tubes(bool v) { m_prune_inside_tubes = v; return *this; }
 
   /// whether the parts of the input that the paper's skeleton does not reach get a skeleton of
-  /// their own, made from level sets of their points and joined to it where their points touch
-  /// the reached ones: branches too thin for cross-section centroids (a spacing or two in
-  /// radius) on a shape that is thick elsewhere. A part counts when its points lie farther
-  /// than three local radii (plus two spacings) from the skeleton, there are at least 50 of
-  /// them, and their skeleton is at least four of its radii long and goes away from the
-  /// skeleton. Applied after the pruning, when the paper's stages make the skeleton
-  /// (`Statistics::thin_parts_added`). Not in the paper.
+  /// their own, made from level sets of their points and joined to it by one edge where their
+  /// points touch the reached ones: branches too thin for cross-section centroids (a spacing or
+  /// two in radius) on a shape that is thick elsewhere. A part counts when its points lie
+  /// farther than three local radii (plus two spacings) from the skeleton, there are at least
+  /// 50 of them, and their skeleton is at least four of its radii long and goes away from the
+  /// skeleton by half its length. Applied after the pruning, when the paper's stages make the
+  /// skeleton (not with the level sets or the surface fallback; `Statistics::thin_parts_added`).
+  /// Not in the paper.
   /// %Default: `true` (`false` in paper mode).
   bool complete_thin_parts() const { return m_complete_thin_parts; }
   /// sets `complete_thin_parts()` and returns `*this`.

@@ -10,15 +10,16 @@
 #define CGAL_POINT_SET_SKELETONIZATION_INTERNAL_THIN_PART_COMPLETION_H
 
 // Thin parts that the paper's skeleton misses: where a shape is thick for the most part, the
-// cross-section centroids make its skeleton, but a branch a spacing or two thick gets no
+// cross-section centroids make its skeleton, but a branch a spacing or two in radius gets no
 // centroid and no skeleton. The points far from the skeleton mark those parts; each part
 // that runs away from the skeleton gets the level-set skeleton of its own points, joined to
-// the skeleton where the part's points touch the points the skeleton reaches.
+// the skeleton by one edge where the part's points touch the points the skeleton reaches.
 
 #include <CGAL/Point_set_skeletonization/internal/Disjoint_sets.h>
 #include <CGAL/Point_set_skeletonization/internal/Neighbor_search.h>
 #include <CGAL/Point_set_skeletonization/internal/Skeleton_graph.h>
 #include <CGAL/Point_set_skeletonization/internal/level_set_skeleton.h>
+#include <CGAL/Point_set_skeletonization/internal/parallel_for.h>
 #include <CGAL/Point_set_skeletonization/internal/pipeline_data.h>
 
 #include <algorithm>
@@ -47,62 +48,72 @@ struct Thin_part_settings
 
 struct Thin_part_statistics
 {
-  std::size_t candidates = 0;  // parts of unreached points big enough to be examined
-  std::size_t added = 0;       // parts whose skeleton was added
+  std::size_t added = 0;  // parts whose skeleton was added
 };
 
 /// adds to `graph` the skeletons of the parts of the points that it does not reach, and gives
 /// the graph vertex of each point of an added part in `vertex_of_point` (`no_index` for the
 /// others). A point is not reached when it lies farther than `reach_radii` local radii plus
-/// `reach_spacings` spacings from every sample of the graph's edges (samples one average
-/// spacing apart); the local radius at a sample is its distance to the nearest point, given by
-/// `nearest_point_distance`. The unreached points are grouped into parts on the k-NN graph. A
-/// part gets the level-set skeleton of its own points when that skeleton is long (a thin
+/// `reach_spacings` spacings from every sample of the graph's edges. The local radius of a
+/// vertex is its distance to the nearest point (`nearest_point_distance`), interpolated along
+/// the edges, which are sampled at most half a local radius apart (and at least one average
+/// spacing). The unreached points are grouped into parts on the k-NN graph. A part gets the
+/// level-set skeleton of its own points, without cycles, when that skeleton is long (a thin
 /// branch, not a patch of noise) and goes away from the graph (a strip of surface beside a
-/// thick part, where the graph runs off-centre, stays at the same distance along its length);
-/// it is joined to the vertex that reaches the part's nearest neighbours on the k-NN graph.
-/// A part without such neighbours (an object of its own) stays a component of its own.
-template <class NearestPointDistance>
+/// thick part, where the graph runs off-centre, stays at the same distance along its length).
+/// It is joined by one edge: from its vertex of a point whose k-NN graph neighbour is reached,
+/// to the graph vertex that reaches that neighbour, the shortest such edge. A part without
+/// such neighbours (an object of its own) stays a component of its own.
+template <class ConcurrencyTag, class NearestPointDistance>
 Thin_part_statistics add_thin_parts(Skeleton_graph& graph, const std::vector<Vec3>& positions,
                                     const Neighbor_lists& neighbors, const std::vector<double>& spacing,
-                                    double average_spacing, const Level_set_settings& level_sets,
+                                    double average_spacing, Level_set_settings level_sets,
                                     NearestPointDistance nearest_point_distance, const Thin_part_settings& settings,
                                     std::vector<std::size_t>& vertex_of_point)
 {
   Thin_part_statistics stats;
   const std::size_t n = positions.size();
   vertex_of_point.assign(n, no_index);
+  level_sets.form_cycles = false;   // a branch; the handles are the paper's loop forming's
+  std::vector<double> vertex_radius(graph.size(), 0);
+  parallel_for<ConcurrencyTag>(graph.size(), [&](std::size_t v)
+  {
+    if(graph.is_alive(v)) vertex_radius[v] = nearest_point_distance(graph.vertices[v].position);
+  });
   // samples of the graph, each with its nearest vertex along its edge and its local radius
   std::vector<Vec3> sample;
   std::vector<double> sample_radius;
   std::vector<std::size_t> sample_vertex;
-  auto add_sample = [&](const Vec3& x, std::size_t v)
-  {
-    sample.push_back(x);
-    sample_radius.push_back(nearest_point_distance(x));
-    sample_vertex.push_back(v);
-  };
   for(std::size_t v = 0; v < graph.size(); ++v)
   {
     if(!graph.is_alive(v)) continue;
-    add_sample(graph.vertices[v].position, v);
+    sample.push_back(graph.vertices[v].position);
+    sample_radius.push_back(vertex_radius[v]);
+    sample_vertex.push_back(v);
     for(std::size_t w : graph.adjacency[v])
     {
       if(w < v) continue;
       const Vec3 a = graph.vertices[v].position, b = graph.vertices[w].position;
-      const std::size_t pieces = std::size_t(std::ceil((b - a).norm() / average_spacing));
-      for(std::size_t k = 1; k < pieces; ++k) add_sample(a + (double(k) / double(pieces)) * (b - a), 2 * k < pieces ? v : w);
+      const double step = (std::max)(average_spacing, 0.5 * (std::min)(vertex_radius[v], vertex_radius[w]));
+      const std::size_t pieces = std::size_t(std::ceil((b - a).norm() / step));
+      for(std::size_t k = 1; k < pieces; ++k)
+      {
+        const double t = double(k) / double(pieces);
+        sample.push_back(a + t * (b - a));
+        sample_radius.push_back((1 - t) * vertex_radius[v] + t * vertex_radius[w]);
+        sample_vertex.push_back(2 * k < pieces ? v : w);
+      }
     }
   }
   if(sample.empty() || n < 2) return stats;
   const Position_search samples(sample);
 
   std::vector<char> unreached(n, 0);
-  for(std::size_t i = 0; i < n; ++i)
+  parallel_for<ConcurrencyTag>(n, [&](std::size_t i)
   {
     const std::size_t s = samples.nearest(positions[i]);
     unreached[i] = (positions[i] - sample[s]).norm() > settings.reach_radii * sample_radius[s] + settings.reach_spacings * spacing[i];
-  }
+  });
   if(std::find(unreached.begin(), unreached.end(), char(1)) == unreached.end()) return stats;
   const std::size_t k = (std::min)(settings.graph_neighbors, neighbors.k);
   auto linked = [&](std::size_t i, std::size_t j)
@@ -125,7 +136,6 @@ Thin_part_statistics add_thin_parts(Skeleton_graph& graph, const std::vector<Vec
   for(const std::vector<std::size_t>& members : parts)
   {
     if(members.size() < settings.min_part_points) continue;
-    ++stats.candidates;
     // the level-set skeleton of the part's own points
     std::vector<Vec3> own;
     std::vector<double> own_spacing;
