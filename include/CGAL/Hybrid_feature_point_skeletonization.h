@@ -494,7 +494,7 @@ public:
     begin_stage("refinement");
     m_stats.pruned_branches = Point_set_skeletonization::internal::prune_skeleton(
       m_graph, m_options.pruning_threshold(), m_options.pruning_rule(), m_options.prune_needs_junction());
-    // After the pruning, so that a stub that it removed does not hide the branch it began.
+    // After the pruning: a short branch that the pruning removes would otherwise hide the thin branch it began.
     m_thin_part_vertex.clear();
     if(m_options.complete_thin_parts() && !level_sets() && !m_surface_fallback)
     {
