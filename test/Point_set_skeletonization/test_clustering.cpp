@@ -18,6 +18,7 @@
 #include <catch2/catch.hpp>
 
 #include <Eigen/Geometry>
+#include <Spectra/MatOp/DenseSymMatProd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -313,11 +314,122 @@ TEST_CASE("Spectra's top eigenpairs equal the dense solver's on m = 300", "[spec
     const double difference = (std::min)((sV.col(i) - dV.col(i)).norm(), (sV.col(i) + dV.col(i)).norm());
     CHECK(difference <= 1e-8);
   }
-  // top_eigenpairs goes through Spectra here, without the fallback.
+  // top_eigenpairs goes through Spectra here, without the fallback, with its own product.
   Eigen::VectorXd tv;
   Eigen::MatrixXd tV;
-  CHECK_FALSE(h::top_eigenpairs(L, p, tv, tV));
-  CHECK((tv.array() == sv.array()).all());
+  CHECK_FALSE(h::top_eigenpairs<CGAL::Sequential_tag>(L, p, tv, tV));
+  REQUIRE(tv.size() == Eigen::Index(p));
+  for(Eigen::Index i = 0; i < Eigen::Index(p); ++i)
+  {
+    CHECK(std::abs(tv[i] - dv[i]) <= 1e-8);
+    CHECK((std::min)((tV.col(i) - dV.col(i)).norm(), (tV.col(i) + dV.col(i)).norm()) <= 1e-8);
+  }
+#ifdef CGAL_LINKED_WITH_TBB
+  Eigen::VectorXd pv;
+  Eigen::MatrixXd pV;
+  CHECK_FALSE(h::top_eigenpairs<CGAL::Parallel_tag>(L, p, pv, pV));
+  CHECK((pv.array() == tv.array()).all());
+  CHECK((pV.array() == tV.array()).all());
+#endif
+}
+
+namespace {
+
+// The affinity evaluated on every entry, sums in row order: what the lower-triangle build
+// must reproduce bit for bit.
+template <class Metric>
+Eigen::MatrixXd full_normalized_affinity(std::size_t n, const Metric& metric)
+{
+  Eigen::MatrixXd L(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+  double total = 0;
+  std::vector<double> column_sum(n, 0.);
+  for(std::size_t j = 0; j < n; ++j)
+    for(std::size_t i = 0; i < n; ++i)
+    {
+      const double d = i == j ? 0. : metric(i, j);
+      L(Eigen::Index(i), Eigen::Index(j)) = d;
+      column_sum[j] += d;
+    }
+  for(double c : column_sum) total += c;
+  const double sigma = total / (double(n) * double(n));
+  std::vector<double> degree(n, 0.);
+  for(std::size_t j = 0; j < n; ++j)
+    for(std::size_t i = 0; i < n; ++i)
+    {
+      double& w = L(Eigen::Index(i), Eigen::Index(j));
+      w = std::exp(-w * w * (1. / (2. * sigma * sigma)));
+      degree[j] += w;
+    }
+  for(std::size_t j = 0; j < n; ++j)
+    for(std::size_t i = 0; i < n; ++i)
+      L(Eigen::Index(i), Eigen::Index(j)) *= (1. / std::sqrt(degree[i])) * (1. / std::sqrt(degree[j]));
+  return L;
+}
+
+} // namespace
+
+TEST_CASE("The slice product is L x, the same with both tags, and the mirror makes L symmetric", "[spectral]")
+{
+  namespace h = I::spectral_clustering_helpers;
+  CGAL::Random rng(5);
+  for(const Eigen::Index n : {1, 2, 63, 64, 65, 333}) // the blocks and tiles are 64 wide
+  {
+    INFO("n = " << n);
+    Eigen::MatrixXd A(n, n);
+    for(Eigen::Index j = 0; j < n; ++j)
+      for(Eigen::Index i = 0; i < n; ++i) A(i, j) = i >= j ? rng.get_double(-1, 1) : 7.; // upper: garbage
+    const Eigen::MatrixXd lower = A;
+    h::mirror_lower_triangle<CGAL::Sequential_tag>(A);
+    CHECK((A - A.transpose()).cwiseAbs().maxCoeff() == 0.0);
+    CHECK((A.triangularView<Eigen::Lower>().toDenseMatrix().array() ==
+           lower.triangularView<Eigen::Lower>().toDenseMatrix().array()).all());
+    Eigen::VectorXd x(n);
+    for(Eigen::Index i = 0; i < n; ++i) x[i] = rng.get_double(-1, 1);
+    Eigen::VectorXd ys(n);
+    h::Symmetric_product<CGAL::Sequential_tag>(A).perform_op(x.data(), ys.data());
+    CHECK((ys - A * x).cwiseAbs().maxCoeff() <= 1e-12 * double(n));
+#ifdef CGAL_LINKED_WITH_TBB
+    Eigen::VectorXd yp(n);
+    h::Symmetric_product<CGAL::Parallel_tag>(A).perform_op(x.data(), yp.data());
+    CHECK((ys.array() == yp.array()).all());
+    Eigen::MatrixXd B = lower;
+    h::mirror_lower_triangle<CGAL::Parallel_tag>(B);
+    CHECK((B.array() == A.array()).all());
+#endif
+  }
+}
+
+TEST_CASE("The affinity slices built on the lower triangle equal the full evaluation bit for bit", "[spectral]")
+{
+  namespace h = I::spectral_clustering_helpers;
+  CGAL::Random rng(8);
+  for(const std::size_t n : {2, 63, 64, 65, 333})
+  {
+    std::vector<Vec3> positions, normals;
+    std::vector<double> curvatures;
+    for(std::size_t i = 0; i < n; ++i)
+    {
+      positions.push_back(uniform_vector(rng, Vec3(0, 0, 0), Vec3(4, 2, 1)));
+      normals.push_back(uniform_vector(rng, Vec3(-1, -1, -1), Vec3(1, 1, 1)).normalized());
+      curvatures.push_back(rng.get_double(-3, 3));
+    }
+    const auto distance = [&](std::size_t i, std::size_t j) { return h::euclidean_distance(positions[i], positions[j]); };
+    const auto angle = [&](std::size_t i, std::size_t j) { return h::line_angle(normals[i], normals[j]); };
+    const auto curvature = [&](std::size_t i, std::size_t j) { return std::abs(curvatures[i] - curvatures[j]); };
+    Eigen::MatrixXd L;
+    INFO("n = " << n);
+    REQUIRE(h::build_normalized_affinity<CGAL::Sequential_tag>(n, distance, L));
+    CHECK((L.array() == full_normalized_affinity(n, distance).array()).all());
+    REQUIRE(h::build_normalized_affinity<CGAL::Sequential_tag>(n, angle, L)); // into the same matrix
+    CHECK((L.array() == full_normalized_affinity(n, angle).array()).all());
+    REQUIRE(h::build_normalized_affinity<CGAL::Sequential_tag>(n, curvature, L));
+    CHECK((L.array() == full_normalized_affinity(n, curvature).array()).all());
+#ifdef CGAL_LINKED_WITH_TBB
+    Eigen::MatrixXd Lp;
+    REQUIRE(h::build_normalized_affinity<CGAL::Parallel_tag>(n, curvature, Lp));
+    CHECK((Lp.array() == L.array()).all());
+#endif
+  }
 }
 
 TEST_CASE("subsampling 5000 centroids to 1000 still gives 3 pure groups", "[spectral]")

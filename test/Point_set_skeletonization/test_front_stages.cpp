@@ -343,16 +343,11 @@ void check_concurrency_helpers()
   CHECK(count == 1001);
   CHECK_THROWS_AS(PSSI::run_concurrently<Tag>([] { throw std::runtime_error("f"); }, [] {}), std::runtime_error);
   CHECK_THROWS_AS(PSSI::run_concurrently<Tag>([] {}, [] { throw std::runtime_error("g"); }), std::runtime_error);
-  std::vector<int> runs(3, 0);
-  PSSI::run_tasks<Tag>(3, [&](std::size_t i) { ++runs[i]; });
-  CHECK(runs == std::vector<int>(3, 1));
-  CHECK_THROWS_AS(PSSI::run_tasks<Tag>(3, [](std::size_t i) { if(i == 1) throw std::runtime_error("task"); }),
-                  std::runtime_error);
 }
 
 } // namespace
 
-TEST_CASE("run_concurrently and run_tasks run everything once and pass exceptions on", "[parallel]")
+TEST_CASE("run_concurrently runs both functions once and passes exceptions on", "[parallel]")
 {
   check_concurrency_helpers<CGAL::Sequential_tag>();
 #ifdef CGAL_LINKED_WITH_TBB

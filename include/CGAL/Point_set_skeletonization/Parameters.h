@@ -523,9 +523,9 @@ public:
 
   /// the largest number m_max of centroids clustered directly.
   /// Beyond it, the spectral clustering runs on a farthest-point subsample of this size, and every
-  /// other centroid takes the label of its nearest sample. Not in the paper. Memory: each of
-  /// the three affinity matrices takes 8 m_max^2 bytes (72 MB at 3000), and with the parallel
-  /// tag up to three exist at once.
+  /// other centroid takes the label of its nearest sample. Not in the paper. Memory: the three
+  /// affinity matrices are built in turn in one matrix of 8 m_max^2 bytes (72 MB at 3000);
+  /// `Tensor_reading::Mode1_unfolding` keeps the three at once.
   /// %Default: 3000. Range: at least 10.
   std::size_t max_spectral_points() const { return m_m_max; }
   /// sets `max_spectral_points()` and returns `*this`; throws `Invalid_parameter` outside the range

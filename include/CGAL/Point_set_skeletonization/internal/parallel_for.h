@@ -88,23 +88,6 @@ void run_concurrently(const F& f, const G& g)
   g();
 }
 
-// Runs f(0), ..., f(n - 1), each as its own task with the parallel tag (for a few large
-// items of uneven cost, which a parallel loop might group on one core), in order otherwise.
-template <class ConcurrencyTag, class Function>
-void run_tasks(std::size_t n, const Function& f)
-{
-#ifdef CGAL_LINKED_WITH_TBB
-  if(runs_in_parallel<ConcurrencyTag>())
-  {
-    tbb::task_group tasks;
-    for(std::size_t i = 0; i < n; ++i) tasks.run([&f, i] { f(i); });
-    tasks.wait();
-    return;
-  }
-#endif
-  for(std::size_t i = 0; i < n; ++i) f(i);
-}
-
 } // namespace internal
 } // namespace Point_set_skeletonization
 } // namespace CGAL

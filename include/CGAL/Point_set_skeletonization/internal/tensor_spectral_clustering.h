@@ -12,11 +12,12 @@
 // Section 5.1: tensor-based spectral clustering of the centroids, followed by a split of
 // every cluster into spatially connected groups.
 //
-// Every slice W^t is a dense m x m matrix built one at a time (8 m^2 bytes); only its top
-// eigenpairs are kept. Beyond `max_points` centroids the clustering runs on a farthest-point
-// subsample. The per-column loops may run in parallel: each iteration writes only its own
-// column or slot and every reduction is sequential in index order, so the result does not
-// depend on the concurrency tag.
+// Every slice W^t is a dense m x m matrix (8 m^2 bytes); the slices are built one at a time
+// into one matrix and only their top eigenpairs are kept (the mode-1 unfolding keeps the
+// three). Beyond `max_points` centroids the clustering runs on a farthest-point subsample.
+// The per-column loops may run in parallel: each iteration writes only its own column,
+// column block or slot and every reduction is sequential in index order, so the result does
+// not depend on the concurrency tag.
 
 #include <CGAL/Point_set_skeletonization/Parameters.h>
 #include <CGAL/Point_set_skeletonization/internal/Disjoint_sets.h>
@@ -31,7 +32,6 @@
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 
-#include <Spectra/MatOp/DenseSymMatProd.h>
 #include <Spectra/SymEigsSolver.h>
 
 #include <algorithm>
@@ -99,30 +99,55 @@ inline double line_angle(const Vec3& a, const Vec3& b)
   return std::acos(c);
 }
 
+/// copies the strict lower triangle of the square matrix `A` onto its upper triangle, tile by
+/// tile so that both sides are read and written in cache-sized blocks.
+template <class ConcurrencyTag>
+void mirror_lower_triangle(Eigen::MatrixXd& A)
+{
+  const std::size_t n = std::size_t(A.rows()), tile = 64, tiles = (n + tile - 1) / tile;
+  parallel_for<ConcurrencyTag>(tiles, [&](std::size_t jb) { // the tiles of column block jb above the diagonal
+    const std::size_t j0 = jb * tile, j1 = (std::min)(n, j0 + tile);
+    for(std::size_t i0 = 0; i0 < j1; i0 += tile)
+      for(std::size_t j = j0; j < j1; ++j)
+        for(std::size_t i = i0, i1 = (std::min)(j, i0 + tile); i < i1; ++i)
+          A(Eigen::Index(i), Eigen::Index(j)) = A(Eigen::Index(j), Eigen::Index(i));
+  });
+}
+
+/// the sum of every column of `A`, each in row order.
+template <class ConcurrencyTag>
+std::vector<double> column_sums(const Eigen::MatrixXd& A)
+{
+  std::vector<double> sum(std::size_t(A.cols()), 0.);
+  parallel_for<ConcurrencyTag>(sum.size(), [&](std::size_t j) {
+    double s = 0;
+    for(Eigen::Index i = 0; i < A.rows(); ++i) s += A(i, Eigen::Index(j));
+    sum[j] = s;
+  });
+  return sum;
+}
+
 /// builds the normalised affinity L = D^-1/2 W D^-1/2 of one metric over `n` items into `L`,
 /// with W = exp(-d^2 / (2 sigma^2)) and sigma the mean of d including the zero diagonal.
 /// Returns false, leaving `L` empty, when sigma = 0: then W is constant and L = 11^T / n,
 /// whose spectrum is {1, 0, ..., 0}; the trivial pair is dropped for every slice but the
 /// first and the null space is degenerate, so such a slice carries no information.
+/// The metric is symmetric, bit for bit: d and W are evaluated on the lower triangle and
+/// mirrored, and every sum runs over a whole column in row order.
 template <class ConcurrencyTag, class Metric>
 bool build_normalized_affinity(std::size_t n, const Metric& metric, Eigen::MatrixXd& L, double sigma_scale = 1)
 {
-  L.resize(0, 0);
-  if(n == 0) return false;
+  if(n == 0) { L.resize(0, 0); return false; }
+  // the same size keeps the buffer: the slices are built in turn into one matrix
   L.resize(Eigen::Index(n), Eigen::Index(n));
-  std::vector<double> column_sum(n, 0.);
 
-  // Columns, not rows: Eigen is column-major, and by symmetry a column is a row.
+  // Columns, not rows: Eigen is column-major.
   parallel_for<ConcurrencyTag>(n, [&](std::size_t j) {
-    double s = 0;
-    for(std::size_t i = 0; i < n; ++i)
-    {
-      const double d = (i == j) ? 0. : metric(i, j);
-      L(Eigen::Index(i), Eigen::Index(j)) = d;
-      s += d;
-    }
-    column_sum[j] = s;
+    L(Eigen::Index(j), Eigen::Index(j)) = 0.;
+    for(std::size_t i = j + 1; i < n; ++i) L(Eigen::Index(i), Eigen::Index(j)) = metric(i, j);
   });
+  mirror_lower_triangle<ConcurrencyTag>(L);
+  const std::vector<double> column_sum = column_sums<ConcurrencyTag>(L);
 
   double total = 0;
   for(std::size_t j = 0; j < n; ++j) total += column_sum[j];
@@ -134,17 +159,15 @@ bool build_normalized_affinity(std::size_t n, const Metric& metric, Eigen::Matri
   }
 
   const double inv_two_sigma2 = 1. / (2. * sigma * sigma);
-  std::vector<double> degree(n, 0.);
   parallel_for<ConcurrencyTag>(n, [&](std::size_t j) {
-    double s = 0;
-    for(std::size_t i = 0; i < n; ++i)
+    for(std::size_t i = j; i < n; ++i)
     {
       double& w = L(Eigen::Index(i), Eigen::Index(j));
       w = std::exp(-w * w * inv_two_sigma2);
-      s += w;
     }
-    degree[j] = s; // the row sum of row j, summed in the same order
   });
+  mirror_lower_triangle<ConcurrencyTag>(L);
+  const std::vector<double> degree = column_sums<ConcurrencyTag>(L); // by symmetry, the row sums
 
   std::vector<double> scale(n);
   for(std::size_t i = 0; i < n; ++i) scale[i] = 1. / std::sqrt(degree[i]);
@@ -197,14 +220,42 @@ bool spectra_top_eigenpairs(Operator& op, std::size_t n, std::size_t p,
   return values.size() == Eigen::Index(p) && vectors.cols() == Eigen::Index(p);
 }
 
-/// the `p` largest eigenpairs of the symmetric matrix `L`, descending: Spectra, then the
-/// dense solver as a fallback. Returns true if the fallback was needed.
-inline bool top_eigenpairs(const Eigen::MatrixXd& L, std::size_t p,
-                           Eigen::VectorXd& values, Eigen::MatrixXd& vectors)
+/// y = L x for an exactly symmetric dense `L`: entry i is the dot product of column i with x,
+/// so that the columns are read in storage order and split between the threads; the result
+/// does not depend on how they are split.
+template <class ConcurrencyTag>
+class Symmetric_product
 {
-  const std::size_t n = std::size_t(L.rows());
-  Spectra::DenseSymMatProd<double> op(L);
-  if(spectra_top_eigenpairs(op, n, p, values, vectors)) return false;
+public:
+  using Scalar = double;
+
+  explicit Symmetric_product(const Eigen::MatrixXd& L) : m_L(L) {}
+  Symmetric_product(Eigen::MatrixXd&&) = delete; // it keeps a reference
+
+  Eigen::Index rows() const { return m_L.rows(); }
+  Eigen::Index cols() const { return m_L.cols(); }
+
+  void perform_op(const double* x_in, double* y_out) const
+  {
+    const Eigen::Index n = m_L.rows(), block = 64;
+    const Eigen::Map<const Eigen::VectorXd> x(x_in, n);
+    parallel_for<ConcurrencyTag>(std::size_t((n + block - 1) / block), [&](std::size_t b) {
+      const Eigen::Index first = Eigen::Index(b) * block, last = (std::min)(n, first + block);
+      for(Eigen::Index i = first; i < last; ++i) y_out[i] = m_L.col(i).dot(x);
+    });
+  }
+
+private:
+  const Eigen::MatrixXd& m_L;
+};
+
+/// the `p` largest eigenpairs of the exactly symmetric matrix `L`, descending: Spectra, then
+/// the dense solver as a fallback. Returns true if the fallback was needed.
+template <class ConcurrencyTag>
+bool top_eigenpairs(const Eigen::MatrixXd& L, std::size_t p, Eigen::VectorXd& values, Eigen::MatrixXd& vectors)
+{
+  Symmetric_product<ConcurrencyTag> op(L);
+  if(spectra_top_eigenpairs(op, std::size_t(L.rows()), p, values, vectors)) return false;
   dense_top_eigenpairs(L, p, values, vectors);
   return true;
 }
@@ -659,7 +710,8 @@ struct Spectral_space
 };
 
 // Each frontal slice decomposed on its own; the spectra pooled, weighted and normalised. The
-// slices are independent and each eigensolver is sequential: they run as tasks.
+// slices are built and decomposed in turn, each with every core, in one matrix: a third of
+// the memory of three slices at once, and no core waits for the slowest slice.
 template <class ConcurrencyTag>
 void read_slices(const Clustered_centroids& set, const Spectral_clustering_settings& settings,
                  std::size_t K_min, std::size_t K_max, Spectral_clustering_result& result, Spectral_space& space)
@@ -667,14 +719,14 @@ void read_slices(const Clustered_centroids& set, const Spectral_clustering_setti
   const std::size_t p = K_max + 1;
   std::vector<Eigen::VectorXd> slice_values(3);
   std::vector<char> built(3, 0), fallback(3, 0);
-  run_tasks<ConcurrencyTag>(3, [&](std::size_t t)
+  Eigen::MatrixXd L;
+  for(int t = 0; t < 3; ++t)
   {
-    if(!(settings.weights[t] > 0)) return;
-    Eigen::MatrixXd L;
-    if(!build_slice<ConcurrencyTag>(set, int(t), settings.distance_sigma_scale, L)) return;
-    fallback[t] = top_eigenpairs(L, p, slice_values[t], space.vectors[t]);
+    if(!(settings.weights[t] > 0)) continue;
+    if(!build_slice<ConcurrencyTag>(set, t, settings.distance_sigma_scale, L)) continue;
+    fallback[t] = top_eigenpairs<ConcurrencyTag>(L, p, slice_values[t], space.vectors[t]);
     built[t] = 1;
-  });
+  }
   struct Pooled { double value; int slice; Eigen::Index index; };
   std::vector<Pooled> pooled;
   for(int t = 0; t < 3; ++t)
