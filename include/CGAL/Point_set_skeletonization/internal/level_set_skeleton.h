@@ -146,9 +146,8 @@ inline void bridge_parts(const std::vector<Vec3>& positions, const std::vector<d
   }
 }
 
-/// the first `k` cached neighbours of each point, made symmetric, without the edges longer than
-/// `link_factor` times the larger spacing of their ends (jumps across a gap; the larger, so
-/// that a change of density is not a gap), with the links that join its parts closer than that.
+/// the first `k` cached neighbours of each point, made symmetric, without the edges that jump
+/// across a gap (`within_link_length`), with the links that join its parts closer than that.
 inline Surface_graph make_surface_graph(const std::vector<Vec3>& positions, const Neighbor_lists& neighbors,
                                         const std::vector<double>& spacing, std::size_t k, double link_factor)
 {
@@ -158,7 +157,7 @@ inline Surface_graph make_surface_graph(const std::vector<Vec3>& positions, cons
   edges.reserve(2 * n * k);
   for(std::size_t i = 0; i < n; ++i)
     for(const std::size_t* it = neighbors.begin(i); it != neighbors.begin(i) + k; ++it)
-      if((positions[*it] - positions[i]).norm() <= link_factor * (std::max)(spacing[i], spacing[*it]))
+      if(within_link_length(positions, spacing, i, *it, link_factor))
       {
         edges.emplace_back(i, *it);
         edges.emplace_back(*it, i);

@@ -29,6 +29,15 @@ typedef Eigen::Vector3d Vec3;
 
 constexpr std::size_t no_index = (std::numeric_limits<std::size_t>::max)();
 
+/// whether the points i and j lie at most `link_factor` times the larger of their spacings
+/// apart: an edge of the surface graph, not a jump across a gap (the larger spacing, so that
+/// a change of density is not a gap).
+inline bool within_link_length(const std::vector<Vec3>& positions, const std::vector<double>& spacing,
+                               std::size_t i, std::size_t j, double link_factor)
+{
+  return (positions[i] - positions[j]).norm() <= link_factor * (std::max)(spacing[i], spacing[j]);
+}
+
 /// The Morton (Z-order) code of p in the cube [lo, lo + extent]^3, 21 bits per axis.
 inline std::uint64_t morton_code(const Vec3& p, const Vec3& lo, double extent)
 {

@@ -116,8 +116,7 @@ Thin_part_statistics add_thin_parts(Skeleton_graph& graph, const std::vector<Vec
   });
   if(std::find(unreached.begin(), unreached.end(), char(1)) == unreached.end()) return stats;
   const std::size_t k = (std::min)(settings.graph_neighbors, neighbors.k);
-  auto linked = [&](std::size_t i, std::size_t j)
-  { return (positions[i] - positions[j]).norm() <= settings.link_factor * (std::max)(spacing[i], spacing[j]); };
+  auto linked = [&](std::size_t i, std::size_t j) { return within_link_length(positions, spacing, i, j, settings.link_factor); };
   Disjoint_sets sets(n);
   for(std::size_t i = 0; i < n; ++i)
     if(unreached[i])
