@@ -408,6 +408,7 @@ py::dict statistics_dict(const PSS::Statistics& st)
   d["level_set_cycles"] = st.level_set_cycles;
   d["level_set_cycles_removed"] = st.level_set_cycles_removed;
   d["level_set_spurs"] = st.level_set_spurs;
+  d["level_set_fronts_cut"] = st.level_set_fronts_cut;
   d["spectral_clusters"] = st.spectral_clusters;
   d["groups"] = st.groups;
   d["spectral_subsampled"] = st.spectral_subsampled;

@@ -281,7 +281,8 @@ void print_statistics(const PSS::Statistics& st)
             << ", skewed " << st.pairs_rejected_skewed << ", outside " << st.pairs_rejected_outside
             << ", ball " << st.pairs_rejected_ball << "\n"
             << "centroids " << st.centroids << "\n"
-            << (st.level_sets ? "level sets: pieces " + std::to_string(st.level_set_pieces) + ", cycles kept " +
+            << (st.level_sets ? "level sets: pieces " + std::to_string(st.level_set_pieces) + " (fronts cut " +
+                                std::to_string(st.level_set_fronts_cut) + "), cycles kept " +
                                 std::to_string(st.level_set_cycles) + ", removed " + std::to_string(st.level_set_cycles_removed) +
                                 ", spurs removed " + std::to_string(st.level_set_spurs) + "\n" : std::string())
             << "spectral clusters K = " << st.spectral_clusters << ", groups " << st.groups

@@ -499,9 +499,10 @@ public:
     if(m_options.complete_thin_parts() && !level_sets() && !m_surface_fallback)
     {
       namespace psi = Point_set_skeletonization::internal;
+      psi::Level_set_settings branch_settings(m_options, true, false);
+      branch_settings.cut_fronts = false;   // a thin part is a branch, not foliage
       const psi::Thin_part_statistics thin = psi::add_thin_parts<ConcurrencyTag>(
-        m_graph, m_positions, m_neighbors, m_spacing, m_stats.average_spacing,
-        psi::Level_set_settings(m_options, true, false),
+        m_graph, m_positions, m_neighbors, m_spacing, m_stats.average_spacing, branch_settings,
         [this](const Vec3& x) { return (m_positions[m_search->nearest(psi::to_point(m_traits, x))] - x).norm(); },
         psi::Thin_part_settings(), m_thin_part_vertex);
       m_stats.thin_parts_added = thin.added;
@@ -712,15 +713,17 @@ private:
     m_stats.level_sets = true;
     begin_stage("level sets");
     psi::Level_set_statistics stats;
-    m_graph = psi::level_set_skeleton(m_positions, m_neighbors, m_spacing, m_stats.average_spacing,
-                                      psi::Level_set_settings(m_options, m_options.skeleton_method() == Point_set_skeletonization::Skeleton_method::Automatic,
-                                                              closed_surface()),
+    psi::Level_set_settings settings(m_options, m_options.skeleton_method() == Point_set_skeletonization::Skeleton_method::Automatic,
+                                     closed_surface());
+    settings.cut_fronts = !m_stats.points_smoothed;   // smoothed noise leaves thick fronts
+    m_graph = psi::level_set_skeleton(m_positions, m_neighbors, m_spacing, m_stats.average_spacing, settings,
                                       m_band_vertex, stats);
     m_stats.objects = stats.objects;
     m_stats.level_set_pieces = stats.pieces;
     m_stats.level_set_cycles = stats.cycles_kept;
     m_stats.level_set_cycles_removed = stats.cycles_removed;
     m_stats.level_set_spurs = stats.spurs_removed;
+    m_stats.level_set_fronts_cut = stats.fronts_cut;
     if(m_graph.number_of_live_vertices() == 0)
       throw Point_set_skeletonization::Invalid_input(Point_set_skeletonization::Invalid_input::No_skeleton,
                                                      "no object has enough points for a skeleton");

@@ -8,6 +8,7 @@
 #include <CGAL/Hybrid_feature_point_skeletonization.h>
 #include <CGAL/extract_hybrid_feature_point_skeleton.h>
 #include <CGAL/Point_set_skeletonization/IO/write_skeleton.h>
+#include <CGAL/Point_set_skeletonization/coverage.h>
 
 #include <catch2/catch.hpp>
 
@@ -15,6 +16,7 @@
 #include "test_support.h"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -810,6 +812,53 @@ TEST_CASE("Level sets: a flat strip (a leaf) gives one curve along its middle", 
   CHECK(hi - lo >= length - 2 * width);
   // along the middle (the curve wavers where a strip across the leaf splits)
   CHECK(offsets[offsets.size() / 2] <= 0.1 * width);
+}
+
+TEST_CASE("Level sets: a crown of foliage (a volume of points) gets branches through it, a surface gets none cut", "[skeleton][thin][level sets]")
+{
+  // a trunk (a tube's surface) under a ball of points filling its volume, as the leaves of a
+  // crown do; the fronts of the geodesic distance through the ball are cut into chunks, so
+  // that the skeleton branches through it instead of running along its middle
+  const double r = 1, height = 8, R = 4;
+  const double pi = 3.14159265358979323846;
+  CGAL::Random rng(13);
+  Points points;
+  for(int i = 0; i < 5000; ++i)
+  {
+    const double a = rng.get_double(0, 2 * pi);
+    points.emplace_back(r * std::cos(a), r * std::sin(a), rng.get_double(0, height));
+  }
+  const K::Point_3 centre(0, 0, height + R - 0.5);
+  while(points.size() < 25000)
+  {
+    const K::Vector_3 d(rng.get_double(-R, R), rng.get_double(-R, R), rng.get_double(-R, R));
+    if(d.squared_length() <= R * R && (centre + d).z() > height - 0.2) points.push_back(centre + d);
+  }
+  // (points drawn in a volume measure as noise, which would be smoothed; leaves are locally flat)
+  const Run crown(points, PSS::Parameters().skeleton_method(PSS::Skeleton_method::Level_sets)
+                                           .point_smoothing(PSS::Point_smoothing::Never));
+  check_skeleton_invariants(crown.skeleton, points.size(), 1);
+  CHECK(crown.topology.cycles == 0);
+  CHECK(crown.skeletonization->statistics().level_set_fronts_cut > 0);
+  // 95% of the points within a third of the crown's radius of the skeleton (a chain along
+  // the middle of the ball leaves them up to its radius away)
+  const PSS::Skeleton_coverage measure = PSS::skeleton_coverage(points, CGAL::Identity_property_map<K::Point_3>(), crown.skeleton);
+  const double diagonal = std::sqrt(4 * R * R + 4 * R * R + (height + 2 * R - 0.5) * (height + 2 * R - 0.5));
+  CHECK(measure.reach * diagonal < R / 3);
+  // the trunk's vertices stay on its axis
+  for(auto v : CGAL::make_range(boost::vertices(crown.skeleton)))
+  {
+    const K::Point_3& p = crown.skeleton[v].point;
+    if(p.z() > 1 && p.z() < height - 1) CHECK(std::hypot(p.x(), p.y()) < 0.3 * r);
+  }
+
+  // fronts on surfaces are curves, or thin: none is cut on a torus, a stick human or a
+  // single-view scan (not smoothed either, which would switch the cut off)
+  const PSS::Parameters level_sets = PSS::Parameters().skeleton_method(PSS::Skeleton_method::Level_sets)
+                                                      .point_smoothing(PSS::Point_smoothing::Never);
+  CHECK(Run(to_points(torus(20000, 3, 1).points), level_sets).skeletonization->statistics().level_set_fronts_cut == 0);
+  CHECK(Run(to_points(capsule_union(stick_human(), 20000).points), level_sets).skeletonization->statistics().level_set_fronts_cut == 0);
+  CHECK(Run(one_sided_tube(3000, 1, 20), level_sets).skeletonization->statistics().level_set_fronts_cut == 0);
 }
 
 TEST_CASE("Level sets: cycles around the handles of a torus and of a solid of genus 2 and none on a stick human", "[skeleton][level sets]")

@@ -76,7 +76,8 @@ struct Statistics
   /// \name Level sets (not in the paper)
   /// @{
   bool level_sets = false;               ///< the skeleton was made from level sets (with `Skeleton_method::Level_sets`, or with `Automatic` after the paper's pairing failed), not from the centroids
-  std::size_t level_set_pieces = 0;      ///< connected pieces of the slices, after merging ring fragments
+  std::size_t level_set_pieces = 0;      ///< connected pieces of the slices, after merging ring fragments and cutting the fronts through a volume
+  std::size_t level_set_fronts_cut = 0;  ///< pieces that crossed a volume of points (the foliage of a crown), cut into chunks about a slice wide
   std::size_t level_set_cycles = 0;      ///< cycles kept: long, strong and spanning a range of the geodesic distance
   std::size_t level_set_cycles_removed = 0; ///< cycles of the pieces' adjacency left out: round a tube, weak contacts
   std::size_t level_set_spurs = 0;       ///< terminal chains shorter than twice the radius of their junction, removed

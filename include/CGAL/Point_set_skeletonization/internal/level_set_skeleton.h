@@ -63,6 +63,15 @@ struct Level_set_settings
   double fragment_ratio = 0.4;       // a piece smaller than this share of each neighbour is a fragment
   double spur_length = 2;            // terminal chains shorter than this many radii of their junction go
   double vertex_spacing = 1;         // chain vertices this many local radii apart
+  // A front through a volume of points (the foliage of a crown) is cut into chunks this many
+  // slices across (`covers_area`): with at least this many cells inside its projection, and
+  // a median thickness of its cells of at least this share of a slice. Surfaces, even two
+  // layers close together (a leaf's sheath round a stem), measure 0.02-0.08 there, foliage
+  // 0.06-0.12; noisy points are smoothed first, and then not cut (`cut_fronts`).
+  double front_chunk = 1;
+  std::size_t min_front_interior = 1;
+  double min_front_thickness = 0.08;
+  bool cut_fronts = true;
   // A cycle is kept when its weakest link has this many crossing edges per point of the
   // smaller piece, it is longer than 2 pi local radii and its pieces span this share of the
   // object's geodesic extent. Contacts between the branches of a tree crown pass these tests
@@ -81,11 +90,12 @@ struct Level_set_settings
 
 struct Level_set_statistics
 {
-  std::size_t pieces = 0;
+  std::size_t pieces = 0;   // after the fronts were cut
   std::size_t objects = 0;
   std::size_t cycles_kept = 0;
   std::size_t cycles_removed = 0;
   std::size_t spurs_removed = 0;
+  std::size_t fronts_cut = 0;
 };
 
 /// the symmetric neighbourhood graph of the points, in compressed rows.
@@ -480,6 +490,130 @@ inline std::vector<std::size_t> end_of_part(const Surface_graph& g, const std::v
   return end;
 }
 
+/// whether the points of a piece are a front through a volume of points (the foliage of a
+/// crown) rather than a curve on a surface: projected on the plane of their two widest
+/// directions, in square cells of side `cell`, at least `min_interior` occupied cells have
+/// their eight neighbours occupied (a ring around a tube, an arc of one scanned from one side
+/// and a strip across a sheet are one or two cells wide), and the median thickness of the
+/// cells (the smallest standard deviation of the points of a cell, over the cells of at least
+/// 6 points) is at least `min_thickness` cells (a patch of surface is thin).
+inline bool covers_area(const std::vector<Vec3>& positions, const std::vector<std::size_t>& points, double cell,
+                        std::size_t min_interior, double min_thickness)
+{
+  if(points.size() < 9 * min_interior) return false;
+  Vec3 mean = Vec3::Zero();
+  for(std::size_t i : points) mean += positions[i];
+  mean /= double(points.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for(std::size_t i : points) { const Vec3 d = positions[i] - mean; cov += d * d.transpose(); }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+  const Vec3 u = eig.eigenvectors().col(2), v = eig.eigenvectors().col(1);
+  typedef std::pair<long long, long long> Cell;
+  std::vector<std::pair<Cell, std::size_t> > point_cells;
+  point_cells.reserve(points.size());
+  for(std::size_t i : points)
+  {
+    const Vec3 d = positions[i] - mean;
+    point_cells.push_back({Cell((long long)(std::floor(d.dot(u) / cell)), (long long)(std::floor(d.dot(v) / cell))), i});
+  }
+  std::sort(point_cells.begin(), point_cells.end());
+  std::vector<Cell> cells;
+  std::vector<double> thickness;   // of the cells with enough points to tell
+  for(std::size_t a = 0; a < point_cells.size();)
+  {
+    std::size_t b = a;
+    while(b < point_cells.size() && point_cells[b].first == point_cells[a].first) ++b;
+    cells.push_back(point_cells[a].first);
+    if(b - a >= 6)
+    {
+      Vec3 m = Vec3::Zero();
+      for(std::size_t c = a; c < b; ++c) m += positions[point_cells[c].second];
+      m /= double(b - a);
+      Eigen::Matrix3d local = Eigen::Matrix3d::Zero();
+      for(std::size_t c = a; c < b; ++c) { const Vec3 d = positions[point_cells[c].second] - m; local += d * d.transpose(); }
+      const double smallest = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(local, Eigen::EigenvaluesOnly).eigenvalues()[0];
+      thickness.push_back(std::sqrt((std::max)(0., smallest) / double(b - a)));
+    }
+    a = b;
+  }
+  std::size_t interior = 0;
+  for(const Cell& c : cells)
+  {
+    bool inside = true;
+    for(long long dx = -1; dx <= 1 && inside; ++dx)
+      for(long long dy = -1; dy <= 1 && inside; ++dy)
+        inside = std::binary_search(cells.begin(), cells.end(), Cell(c.first + dx, c.second + dy));
+    if(inside) ++interior;
+  }
+  if(interior < min_interior || thickness.empty()) return false;
+  std::nth_element(thickness.begin(), thickness.begin() + thickness.size() / 2, thickness.end());
+  return thickness[thickness.size() / 2] >= min_thickness * cell;
+}
+
+/// cuts every piece that is a front through a volume (`covers_area`, cells one slice wide)
+/// into chunks about `chunk` slices across, so that the skeleton branches through the volume
+/// instead of running along its middle: the points go to the nearest of seeds spread by
+/// farthest-point sampling (a piece of P points and S seeds costs P S), and each chunk into its
+/// connected parts on the graph (the small ones are the tips of the foliage, and stay). `cut`
+/// receives, per piece before the cut, whether it was cut. Returns the number of pieces cut.
+inline std::size_t cut_volume_fronts(const Surface_graph& g, const std::vector<Vec3>& positions, double width,
+                                     double chunk, std::size_t min_interior, double min_thickness,
+                                     std::vector<std::size_t>& piece,
+                                     std::vector<std::vector<std::size_t> >& piece_points, std::vector<char>& cut)
+{
+  const std::size_t n = piece.size();
+  std::vector<std::size_t> seed_of(n, no_index);
+  std::vector<double> seed_distance(n, std::numeric_limits<double>::infinity());
+  cut.assign(piece_points.size(), 0);
+  std::size_t count = 0;
+  for(std::size_t p = 0; p < piece_points.size(); ++p)
+  {
+    const std::vector<std::size_t>& points = piece_points[p];
+    if(!covers_area(positions, points, width, min_interior, min_thickness)) continue;
+    cut[p] = 1;
+    ++count;
+    // farthest-point seeds from the piece's first point, until every point is within half a chunk
+    std::size_t seed = points.front();
+    for(;;)
+    {
+      std::size_t farthest = seed;
+      double far_distance = 0;
+      for(std::size_t i : points)
+      {
+        const double d = (positions[i] - positions[seed]).norm();
+        if(d < seed_distance[i]) { seed_distance[i] = d; seed_of[i] = seed; }
+        if(seed_distance[i] > far_distance) { far_distance = seed_distance[i]; farthest = i; }
+      }
+      if(far_distance <= 0.5 * chunk * width) break;
+      seed = farthest;
+    }
+  }
+  if(count == 0) return 0;
+  // a piece after the cut: the points of a piece that was not cut, or the connected part of a
+  // chunk of one that was (the points of an uncut piece have no seed)
+  Disjoint_sets parts(n);
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    if(piece[i] == no_index) continue;
+    for(std::size_t e = g.offsets[i]; e < g.offsets[i + 1]; ++e)
+    {
+      const std::size_t j = g.targets[e];
+      if(piece[j] == piece[i] && seed_of[j] == seed_of[i]) parts.unite(i, j);
+    }
+  }
+  std::vector<std::size_t> number(n, no_index);
+  piece_points.clear();
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    if(piece[i] == no_index) continue;
+    std::size_t& slot = number[parts.find(i)];
+    if(slot == no_index) { slot = piece_points.size(); piece_points.emplace_back(); }
+    piece[i] = slot;
+    piece_points[slot].push_back(i);
+  }
+  return count;
+}
+
 /// the level-set skeleton of the points. `vertex_of_point` receives the graph vertex of every
 /// point (`no_index` for the points of objects too small to have one).
 inline Skeleton_graph level_set_skeleton(const std::vector<Vec3>& positions, const Neighbor_lists& neighbors,
@@ -524,6 +658,22 @@ inline Skeleton_graph level_set_skeleton(const std::vector<Vec3>& positions, con
   std::vector<std::vector<std::size_t> > piece_points;
   slice_pieces(g, slice, piece, piece_points);
   merge_small_pieces(g, settings.min_piece_points, settings.fragment_ratio, piece, piece_points);
+  // Fronts through a volume of points are cut into chunks; `origin` tells the chunks of one
+  // piece, whose links run along the front and not away from the root. A volume has no
+  // handle to go round: no link of a chunk closes a cycle.
+  const std::vector<std::size_t> unsplit = piece;
+  std::vector<char> cut(piece_points.size(), 0);
+  if(settings.cut_fronts)
+    stats.fronts_cut = cut_volume_fronts(g, positions, width, settings.front_chunk, settings.min_front_interior,
+                                         settings.min_front_thickness, piece, piece_points, cut);
+  std::vector<std::size_t> origin(piece_points.size());
+  std::vector<char> chunk(piece_points.size());
+  for(std::size_t p = 0; p < piece_points.size(); ++p)
+  {
+    origin[p] = unsplit[piece_points[p].front()];
+    chunk[p] = cut[origin[p]];
+  }
+
   const std::size_t np = piece_points.size();
   stats.pieces = np;
   std::vector<Piece_link> links = piece_links(g, piece, piece_points);
@@ -548,8 +698,14 @@ inline Skeleton_graph level_set_skeleton(const std::vector<Vec3>& positions, con
   // is strong and long enough to go round a handle rather than round the tube itself.
   std::vector<std::size_t> order(links.size());
   std::iota(order.begin(), order.end(), std::size_t(0));
+  // the links between chunks of one piece come last: a chunk hangs from a piece or chunk of a
+  // neighbouring slice where it touches one
+  auto along_front = [&](const Piece_link& k) { return origin[k.a] == origin[k.b]; };
   std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y)
-                   { return links[x].strength > links[y].strength; });
+                   {
+                     if(along_front(links[x]) != along_front(links[y])) return !along_front(links[x]);
+                     return links[x].strength > links[y].strength;
+                   });
   Disjoint_sets forest(np);
   std::vector<std::vector<std::pair<std::size_t, double> > > tree(np);
   std::vector<std::size_t> extra;
@@ -571,6 +727,7 @@ inline Skeleton_graph level_set_skeleton(const std::vector<Vec3>& positions, con
   for(std::size_t l : extra)
   {
     const Piece_link& k = links[l];
+    if(chunk[k.a] || chunk[k.b]) continue;
     if(!settings.form_cycles || stats.cycles_kept >= settings.max_cycles || k.strength < settings.min_link_strength)
     { ++stats.cycles_removed; continue; }
     const double link_length = (node_position[k.a] - node_position[k.b]).norm();
