@@ -492,8 +492,10 @@ public:
     if(m_stage >= Stage_refined) return;
     build_skeleton_graph();
     begin_stage("refinement");
+    const bool foliage = level_sets() && m_stats.level_set_fronts_cut > 0;
     m_stats.pruned_branches = Point_set_skeletonization::internal::prune_skeleton(
-      m_graph, m_options.pruning_threshold(), m_options.pruning_rule(), m_options.prune_needs_junction());
+      m_graph, m_options.pruning_threshold() * (foliage ? Point_set_skeletonization::internal::foliage_pruning_factor : 1.),
+      m_options.pruning_rule(), m_options.prune_needs_junction());
     // After the pruning: a short branch that the pruning removes would otherwise hide the thin branch it began.
     m_thin_part_vertex.clear();
     if(m_options.complete_thin_parts() && !level_sets() && !m_surface_fallback)

@@ -619,6 +619,10 @@ TEST_CASE("A street tree from a laser scan: one tree from the base of the trunk"
     if(tree.skeleton[v].point.z() < tree.skeleton[lowest].point.z()) lowest = v;
   CHECK(boost::degree(lowest, tree.skeleton) == 1);
   CHECK(tree.skeleton[lowest].point.z() - low < 0.02 * (high - low));
+  // the fronts through the foliage are cut and the twigs kept: 95% of the points lie within
+  // 3% of the diagonal of the skeleton (0.036 without either)
+  CHECK(tree.skeletonization->statistics().level_set_fronts_cut > 0);
+  CHECK(PSS::skeleton_coverage(tree.points, CGAL::Identity_property_map<K::Point_3>(), tree.skeleton).reach <= 0.03);
 }
 
 TEST_CASE("Named parameters: settings, statistics and the seed, as CGAL's named parameters", "[skeleton][generic]")

@@ -186,7 +186,10 @@ public:
 
   /// the relative length below which terminal branches are pruned.
   /// A terminal branch shorter than this fraction of the diameter of the skeleton is removed.
-  /// This parameter corresponds to α in Section 6.1 of the paper.
+  /// This parameter corresponds to α in Section 6.1 of the paper. On a level-set skeleton that
+  /// cut fronts through a volume of points (the foliage of a crown,
+  /// `Statistics::level_set_fronts_cut`), half of it is used: the twigs are each shorter than
+  /// a tenth of the tree. Not in the paper.
   /// %Default: 0.1. Range: [0, 1).
   double pruning_threshold() const { return m_alpha; }
   /// sets `pruning_threshold()` and returns `*this`; throws `Invalid_parameter` outside the range

@@ -93,6 +93,10 @@ constexpr double region_jump_factor = 3;
 
 // Graph
 
+/// on a crown full of foliage (level sets that cut fronts through a volume of points), the
+/// pruning threshold is this share of `pruning_threshold()`: the twigs and clumps of leaves
+/// are each shorter than a tenth of the tree, and hold its points
+constexpr double foliage_pruning_factor = 0.5;
 /// a loop is closed only where the way round through the graph is this many times longer
 /// than the gap: a real handle, not a fold between two tips of one junction or a fingertip
 /// against the palm
