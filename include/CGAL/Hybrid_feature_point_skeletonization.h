@@ -717,7 +717,9 @@ private:
     psi::Level_set_statistics stats;
     psi::Level_set_settings settings(m_options, m_options.skeleton_method() == Point_set_skeletonization::Skeleton_method::Automatic,
                                      closed_surface());
-    settings.cut_fronts = !m_stats.points_smoothed;   // smoothed noise leaves thick fronts
+    // Foliage is open: the fronts of a closed surface thicker than a slice (a plate, the
+    // sparse vertices of a mesh) cover areas too, and smoothed noise leaves thick fronts.
+    settings.cut_fronts = !m_stats.points_smoothed && !closed_surface();
     m_graph = psi::level_set_skeleton(m_positions, m_neighbors, m_spacing, m_stats.average_spacing, settings,
                                       m_band_vertex, stats);
     m_stats.objects = stats.objects;

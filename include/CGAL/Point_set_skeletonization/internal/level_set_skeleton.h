@@ -67,7 +67,8 @@ struct Level_set_settings
   // slices across (`covers_area`): with at least this many cells inside its projection, and
   // a median thickness of its cells of at least this share of a slice. Surfaces, even two
   // layers close together (a leaf's sheath round a stem), measure 0.02-0.08 there, foliage
-  // 0.06-0.12; noisy points are smoothed first, and then not cut (`cut_fronts`).
+  // 0.06-0.12; noisy points are smoothed first, and then not cut, nor are closed surfaces
+  // (`cut_fronts`).
   double front_chunk = 1;
   std::size_t min_front_interior = 1;
   double min_front_thickness = 0.08;
