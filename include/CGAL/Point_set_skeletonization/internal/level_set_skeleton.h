@@ -23,6 +23,7 @@
 #include <CGAL/Point_set_skeletonization/internal/Skeleton_graph.h>
 #include <CGAL/Point_set_skeletonization/internal/constants.h>
 #include <CGAL/Point_set_skeletonization/internal/pipeline_data.h>
+#include <CGAL/Point_set_skeletonization/internal/principal_components.h>
 
 #include <Eigen/Dense>
 
@@ -476,15 +477,10 @@ inline std::vector<std::size_t> end_of_part(const Surface_graph& g, const std::v
   std::vector<std::size_t> ball;
   for(std::size_t i : members) if(d[i] <= reach) ball.push_back(i);
   if(ball.size() < 10) return std::vector<std::size_t>(1, extremity);
-  Vec3 mean = Vec3::Zero();
-  for(std::size_t i : ball) mean += positions[i];
-  mean /= double(ball.size());
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for(std::size_t i : ball) { const Vec3 e = positions[i] - mean; cov += e * e.transpose(); }
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
-  if(!(eig.eigenvalues()[2] > 2 * eig.eigenvalues()[1])) return std::vector<std::size_t>(1, extremity);
-  Vec3 axis = eig.eigenvectors().col(2);
-  if(axis.dot(mean - positions[extremity]) < 0) axis = -axis;
+  const Principal_components pca = principal_components(positions, ball);
+  if(!(pca.values[2] > 2 * pca.values[1])) return std::vector<std::size_t>(1, extremity);
+  Vec3 axis = pca.vectors.col(2);
+  if(axis.dot(pca.mean - positions[extremity]) < 0) axis = -axis;
   std::vector<std::size_t> end;
   for(std::size_t i : ball)
     if((positions[i] - positions[extremity]).dot(axis) <= 0.5 * width) end.push_back(i);
@@ -502,19 +498,14 @@ inline bool covers_area(const std::vector<Vec3>& positions, const std::vector<st
                         std::size_t min_interior, double min_thickness)
 {
   if(points.size() < 9 * min_interior) return false;
-  Vec3 mean = Vec3::Zero();
-  for(std::size_t i : points) mean += positions[i];
-  mean /= double(points.size());
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for(std::size_t i : points) { const Vec3 d = positions[i] - mean; cov += d * d.transpose(); }
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
-  const Vec3 u = eig.eigenvectors().col(2), v = eig.eigenvectors().col(1);
+  const Principal_components pca = principal_components(positions, points);
+  const Vec3 u = pca.vectors.col(2), v = pca.vectors.col(1);
   typedef std::pair<long long, long long> Cell;
   std::vector<std::pair<Cell, std::size_t> > point_cells;
   point_cells.reserve(points.size());
   for(std::size_t i : points)
   {
-    const Vec3 d = positions[i] - mean;
+    const Vec3 d = positions[i] - pca.mean;
     point_cells.push_back({Cell((long long)(std::floor(d.dot(u) / cell)), (long long)(std::floor(d.dot(v) / cell))), i});
   }
   std::sort(point_cells.begin(), point_cells.end());
@@ -527,12 +518,8 @@ inline bool covers_area(const std::vector<Vec3>& positions, const std::vector<st
     cells.push_back(point_cells[a].first);
     if(b - a >= 6)
     {
-      Vec3 m = Vec3::Zero();
-      for(std::size_t c = a; c < b; ++c) m += positions[point_cells[c].second];
-      m /= double(b - a);
-      Eigen::Matrix3d local = Eigen::Matrix3d::Zero();
-      for(std::size_t c = a; c < b; ++c) { const Vec3 d = positions[point_cells[c].second] - m; local += d * d.transpose(); }
-      const double smallest = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(local, Eigen::EigenvaluesOnly).eigenvalues()[0];
+      const double smallest = principal_components_of(b - a, [&](std::size_t k) -> const Vec3&
+                                { return positions[point_cells[a + k].second]; }).values[0];
       thickness.push_back(std::sqrt((std::max)(0., smallest) / double(b - a)));
     }
     a = b;

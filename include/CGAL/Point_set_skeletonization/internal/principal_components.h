@@ -30,23 +30,37 @@ struct Principal_components
   Eigen::Matrix3d vectors = Eigen::Matrix3d::Identity();   // unit eigenvectors, as columns in that order
 };
 
-/// the principal components of `points` (not empty): the eigen decomposition of the sum of
-/// (p - mean)(p - mean)^T.
-inline Principal_components principal_components(const std::vector<Vec3>& points)
+/// the principal components of the `n` points `point(0)`, ..., `point(n - 1)` (n > 0): the
+/// eigen decomposition of the sum of (p - mean)(p - mean)^T.
+template <class PointAt>
+Principal_components principal_components_of(std::size_t n, PointAt point)
 {
   Principal_components result;
-  for(const Vec3& p : points) result.mean += p;
-  result.mean /= double(points.size());
+  for(std::size_t k = 0; k < n; ++k) result.mean += point(k);
+  result.mean /= double(n);
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-  for(const Vec3& p : points)
+  for(std::size_t k = 0; k < n; ++k)
   {
-    const Vec3 d = p - result.mean;
+    const Vec3 d = point(k) - result.mean;
     covariance += d * d.transpose();
   }
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
   result.values = solver.eigenvalues();
   result.vectors = solver.eigenvectors();
   return result;
+}
+
+/// the principal components of `points` (not empty).
+inline Principal_components principal_components(const std::vector<Vec3>& points)
+{
+  return principal_components_of(points.size(), [&](std::size_t k) -> const Vec3& { return points[k]; });
+}
+
+/// the principal components of the points `positions[i]` for i in `indices` (not empty).
+inline Principal_components principal_components(const std::vector<Vec3>& positions,
+                                                 const std::vector<std::size_t>& indices)
+{
+  return principal_components_of(indices.size(), [&](std::size_t k) -> const Vec3& { return positions[indices[k]]; });
 }
 
 } // namespace internal
