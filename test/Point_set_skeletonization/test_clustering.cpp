@@ -490,6 +490,54 @@ TEST_CASE("the eigengap rules", "[spectral]")
   CHECK(h::choose_number_of_clusters(l, 2, 3, PSS::Eigengap_rule::Paper_second_difference) == 3);
 }
 
+TEST_CASE("the eigengap rules on the top of a spectrum decide only when the rest cannot change K", "[spectral]")
+{
+  namespace h = I::spectral_clustering_helpers;
+  const std::vector<double> l = {1, 0.9, 0.85, 0.8, 0.3, 0.28, 0.27, 0.1};
+  const auto top = [&](std::size_t known) { return std::vector<double>(l.begin(), l.begin() + known); };
+  const auto largest = PSS::Eigengap_rule::Largest_gap;
+  // b_4 = 0.5 is known from 6 values; the gaps below 0.28 are at most 0.28 - floor.
+  CHECK(h::choose_number_of_clusters(top(6), 8, 0., 2, 6, largest) == 4);
+  CHECK(h::choose_number_of_clusters(top(6), 8, -0.3, 2, 6, largest) == 0);
+  // from 4 values the best known gap is 0.05, and a gap below 0.8 may be larger
+  CHECK(h::choose_number_of_clusters(top(4), 8, 0., 2, 6, largest) == 0);
+  // K_max = 3: every gap that counts is known
+  CHECK(h::choose_number_of_clusters(top(4), 8, -1., 2, 3, largest) == 2);
+  // the paper's rule stops at i = 4, which needs c_5 and so l_6 (1-based: the 7th value)
+  const auto paper = PSS::Eigengap_rule::Paper_second_difference;
+  CHECK(h::choose_number_of_clusters(top(7), 8, 0., 2, 6, paper) == 4);
+  CHECK(h::choose_number_of_clusters(top(6), 8, 0., 2, 6, paper) == 0);
+  // the whole spectrum always decides
+  for(std::size_t K_max = 1; K_max <= 7; ++K_max)
+    for(const auto rule : {largest, paper})
+      CHECK(h::choose_number_of_clusters(l, l.size(), 0., 1, K_max, rule) ==
+            h::choose_number_of_clusters(l, 1, K_max, rule));
+}
+
+TEST_CASE("sixteen blobs need more of the spectrum than the first eigenpairs and give K = 16", "[spectral]")
+{
+  // sixteen Gaussian blobs 12 sigma apart on a 4 x 4 grid: the distance slice has sixteen
+  // eigenvalues near 1, more than the first pass computes
+  CGAL::Random rng(23);
+  Cloud c;
+  for(std::size_t b = 0; b < 16; ++b)
+    for(std::size_t i = 0; i < 40; ++i)
+    {
+      c.positions.push_back(Vec3(12. * double(b % 4), 12. * double(b / 4), 0) + gaussian_vector(rng));
+      c.normals.push_back(random_unit(rng));
+      c.curvatures.push_back(-0.5);
+      c.truth.push_back(b);
+    }
+  I::Spectral_clustering_settings s;
+  s.distance_sigma_scale = 0.2;
+  REQUIRE(16 > I::first_eigenpairs_per_slice);
+  const I::Spectral_clustering_result r = cluster(c, s);
+  CHECK(r.K == 16);
+  CHECK(worst_purity(r.cluster_labels, c.truth) == 1.0);
+  CHECK(worst_purity(c.truth, r.cluster_labels) == 1.0);
+  CHECK(r.pooled_eigenvalues.size() > 16);
+}
+
 TEST_CASE("the mode-1 unfolding and the paper's eigengap rule run on the blobs", "[spectral]")
 {
   const Cloud c = three_blobs(150, 10, false, 2);

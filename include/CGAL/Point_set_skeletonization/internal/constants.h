@@ -84,6 +84,13 @@ constexpr double closed_surface_fallback_share = 0.08;
 
 // Clustering
 
+/// the spectral clustering first computes this many top eigenpairs of each affinity slice,
+/// and all `max_clusters() + 1` only when the eigengap rule needs more of the spectrum
+constexpr std::size_t first_eigenpairs_per_slice = 12;
+/// the eigenvalues of a positive semidefinite slice are taken as at least minus this, for the
+/// rounding of the Lanczos solver (its tolerance is 1e-10)
+constexpr double eigenvalue_margin = 1e-9;
+
 /// two centroids of one spectral cluster are in one group when closer than this many times
 /// the median nearest-neighbour distance of the centroids (or than their local radius)
 constexpr double group_link_factor = 3;
