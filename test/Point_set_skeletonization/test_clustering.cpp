@@ -503,15 +503,29 @@ TEST_CASE("the eigengap rules on the top of a spectrum decide only when the rest
   CHECK(h::choose_number_of_clusters(top(4), 8, 0., 2, 6, largest) == 0);
   // K_max = 3: every gap that counts is known
   CHECK(h::choose_number_of_clusters(top(4), 8, -1., 2, 3, largest) == 2);
-  // the paper's rule stops at i = 4, which needs c_5 and so l_6 (1-based: the 7th value)
+  // the paper's rule stops at i = 4, which needs c_5 and so the 7th value
   const auto paper = PSS::Eigengap_rule::Paper_second_difference;
   CHECK(h::choose_number_of_clusters(top(7), 8, 0., 2, 6, paper) == 4);
   CHECK(h::choose_number_of_clusters(top(6), 8, 0., 2, 6, paper) == 0);
-  // the whole spectrum always decides
-  for(std::size_t K_max = 1; K_max <= 7; ++K_max)
-    for(const auto rule : {largest, paper})
-      CHECK(h::choose_number_of_clusters(l, l.size(), 0., 1, K_max, rule) ==
-            h::choose_number_of_clusters(l, 1, K_max, rule));
+  // K_min = 7 makes K = 7, whose eigenvectors reach past the 7 known values
+  CHECK(h::choose_number_of_clusters(top(7), 8, 0., 7, 7, paper) == 0);
+  CHECK(h::choose_number_of_clusters(l, 7, 7, paper) == 7);
+  // every value of l is at least 0.1: from any top of it, the rule decides as from all of it,
+  // or not at all
+  std::size_t decided = 0;
+  for(std::size_t known = 1; known <= l.size(); ++known)
+    for(std::size_t K_min = 1; K_min <= 3; ++K_min)
+      for(std::size_t K_max = K_min; K_max <= 7; ++K_max)
+        for(const auto rule : {largest, paper})
+        {
+          const std::size_t K = h::choose_number_of_clusters(top(known), l.size(), 0.1, K_min, K_max, rule);
+          INFO("known " << known << ", K_min " << K_min << ", K_max " << K_max);
+          if(K == 0) continue;
+          ++decided;
+          CHECK(K == h::choose_number_of_clusters(l, K_min, K_max, rule));
+          CHECK(K < known);
+        }
+  CHECK(decided > 50);
 }
 
 TEST_CASE("sixteen blobs need more of the spectrum than the first eigenpairs and give K = 16", "[spectral]")

@@ -87,9 +87,13 @@ constexpr double closed_surface_fallback_share = 0.08;
 /// the spectral clustering first computes this many top eigenpairs of each affinity slice,
 /// and all `max_clusters() + 1` only when the eigengap rule needs more of the spectrum
 constexpr std::size_t first_eigenpairs_per_slice = 12;
-/// the eigenvalues of a positive semidefinite slice are taken as at least minus this, for the
-/// rounding of the Lanczos solver (its tolerance is 1e-10)
+/// the eigenvalues of a positive semidefinite slice are taken as at least minus this, for
+/// rounding
 constexpr double eigenvalue_margin = 1e-9;
+/// the squared Frobenius norm of a slice is taken as this share larger when it bounds the
+/// eigenvalues not computed: the computed ones are only within the solver's tolerance (1e-10,
+/// relative)
+constexpr double frobenius_margin = 1e-8;
 
 /// two centroids of one spectral cluster are in one group when closer than this many times
 /// the median nearest-neighbour distance of the centroids (or than their local radius)

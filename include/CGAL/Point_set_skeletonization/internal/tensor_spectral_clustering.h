@@ -75,7 +75,7 @@ struct Spectral_clustering_result
   std::vector<std::size_t> cluster_labels; // per input centroid: the k-means label before the spatial split
   std::size_t K = 1;                       // number of spectral clusters chosen
   std::size_t number_of_groups = 1;        // after the spatial split
-  std::vector<double> pooled_eigenvalues;  // the pooled, weighted, normalised spectrum used for the eigengap (descending)
+  std::vector<double> pooled_eigenvalues;  // the top of the pooled, weighted, normalised spectrum that decided K (descending)
   bool dense_fallback = false;             // Spectra did not converge on some slice, dense solver used
   std::size_t sample_size = 0;             // number of centroids actually clustered (m, or m_max after subsampling)
 };
@@ -305,8 +305,8 @@ private:
 
 /// K from the pooled spectrum, with b_i = l_i - l_{i+1}, 1-based: `l` holds its `l.size()`
 /// largest values (descending) out of `total`, and each value not in `l` lies between `floor`
-/// and l.back(). Returns 0 when those values could change K: the rule then needs more of the
-/// spectrum.
+/// and l.back(). Returns 0 when it cannot tell that those values leave K unchanged, or when K
+/// would reach past `l`: the rule then needs more of the spectrum.
 inline std::size_t choose_number_of_clusters(const std::vector<double>& l, std::size_t total, double floor,
                                              std::size_t K_min, std::size_t K_max, Eigengap_rule rule)
 {
@@ -335,10 +335,12 @@ inline std::size_t choose_number_of_clusters(const std::vector<double>& l, std::
   std::size_t K = 1;
   for(std::size_t i = 2; i + 1 <= nc; ++i)
   {
-    if(i + 2 >= known) return 0; // c_{i+1} needs l_{i+2}
+    if(i + 2 >= known) return 0; // c_{i+1} needs l_{i+3}, l[i + 2] in 0-based storage
     if(c(i) > c(i - 1) && c(i) >= c(i + 1)) { K = i; break; }
   }
-  return (std::min)((std::max)(K, K_min), K_max);
+  K = (std::min)((std::max)(K, K_min), K_max);
+  // the eigenvectors of the K top values are chosen: they must be known
+  return K < known ? K : 0;
 }
 
 /// K from the whole pooled spectrum `l` (descending).
@@ -752,13 +754,15 @@ void read_slices(const Clustered_centroids& set, const Spectral_clustering_setti
   {
     pooled.clear();
     std::size_t total = 0;
-    double threshold = 0, floor = 0; // no unknown value is above threshold or below floor
+    bool fallback = false;
+    // no unknown value is above threshold or below floor
+    double threshold = -(std::numeric_limits<double>::infinity)(), floor = -eigenvalue_margin;
     for(int t = 0; t < 3; ++t)
     {
       if(!(settings.weights[t] > 0)) continue;
       if(!build_slice<ConcurrencyTag>(set, t, settings.distance_sigma_scale, L)) continue;
       Eigen::VectorXd values;
-      if(top_eigenpairs<ConcurrencyTag>(L, q, values, space.vectors[t])) result.dense_fallback = true;
+      if(top_eigenpairs<ConcurrencyTag>(L, q, values, space.vectors[t])) fallback = true;
       const double w = settings.weights[t];
       const double first = values[0];
       // Slices 2 and 3 lose their trivial pair: it duplicates slice 1's trivial direction.
@@ -768,7 +772,8 @@ void read_slices(const Clustered_centroids& set, const Spectral_clustering_setti
       threshold = (std::max)(threshold, w * values[values.size() - 1] / first);
       if(t == 1 && q < p)
       {
-        const double rest = L.squaredNorm() - values.squaredNorm();
+        // the computed eigenvalues are within the solver's tolerance: a margin on |L|_F^2
+        const double rest = (1 + frobenius_margin) * L.squaredNorm() - values.squaredNorm();
         floor = (std::min)(floor, -w * std::sqrt((std::max)(rest, 0.)) / first);
       }
     }
@@ -781,11 +786,11 @@ void read_slices(const Clustered_centroids& set, const Spectral_clustering_setti
     spectrum.clear();
     for(const Pooled& e : pooled)
       if(q == p || e.value >= threshold) spectrum.push_back(e.value);
-    if(spectrum.empty()) break;
-    result.K = choose_number_of_clusters(spectrum, total, floor - eigenvalue_margin, K_min, K_max, settings.rule);
+    result.dense_fallback = fallback;
+    if(spectrum.empty()) { result.K = 1; if(q == p) break; continue; }
+    result.K = choose_number_of_clusters(spectrum, total, floor, K_min, K_max, settings.rule);
     if(result.K > 0 || q == p) break;
   }
-  if(result.K == 0) result.K = 1;
   result.pooled_eigenvalues = spectrum;
   for(std::size_t c = 0; c < result.K && c < pooled.size(); ++c)
     space.chosen.push_back(std::make_pair(pooled[c].slice, pooled[c].index));
