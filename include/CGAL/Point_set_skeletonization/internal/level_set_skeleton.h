@@ -227,20 +227,16 @@ inline std::size_t farthest_member(const std::vector<double>& d, const std::vect
 /// centroid otherwise (a strip across a sheet). On a full ring both agree.
 inline std::pair<Vec3, double> piece_centre(const std::vector<Vec3>& positions, const std::vector<std::size_t>& points)
 {
-  Vec3 mean = Vec3::Zero();
-  for(std::size_t i : points) mean += positions[i];
-  mean /= double(points.size());
+  const Principal_components frame = principal_components(positions, points);
+  const Vec3& mean = frame.mean;
   double mean_distance = 0;
   for(std::size_t i : points) mean_distance += (positions[i] - mean).norm();
   mean_distance /= double(points.size());
   if(points.size() < 6) return std::make_pair(mean, mean_distance);
 
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for(std::size_t i : points) { const Vec3 d = positions[i] - mean; cov += d * d.transpose(); }
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
-  const Eigen::Vector3d lambda = eig.eigenvalues();  // increasing
+  const Vec3& lambda = frame.values; // increasing
   if(!(lambda[1] > 0)) return std::make_pair(mean, mean_distance);
-  const Vec3 u = eig.eigenvectors().col(2), v = eig.eigenvectors().col(1);
+  const Vec3 u = frame.vectors.col(2), v = frame.vectors.col(1);
   // Kasa fit: x^2 + y^2 + D x + E y + F = 0 in least squares
   Eigen::MatrixXd A(points.size(), 3);
   Eigen::VectorXd b(points.size());
