@@ -751,7 +751,7 @@ void write_targets(std::ostream& out, const Options& options, const Results& res
   for(const std::string& model : options.models)
   {
     const Run* p80 = results.find(model, 80000, "par");
-    if(p80 && p80->ok) out << "- " << model << " 80k, parallel wall ≤ 3 s: " << seconds(p80->wall) << " s, " << mark(p80->wall <= 3) << "\n";
+    if(p80 && p80->ok) out << "- " << model << " 80k, parallel wall ≤ 2 s: " << seconds(p80->wall) << " s, " << mark(p80->wall <= 2) << "\n";
   }
   {
     const Run* s20 = results.find("man", 20000, "seq");
