@@ -1314,3 +1314,36 @@ TEST_CASE("the surface graph joins parts closer than its link length that no nei
   CHECK(std::get<1>(links[0]) == 30);
   CHECK(std::get<2>(links[0]) == Approx(0.5));
 }
+
+TEST_CASE("a piece of a slice thicker than its arc is deep gets the circle's centre from the plane across the level gradient", "[level sets]")
+{
+  // the half facing +x of a vertical tube of radius 1, in a slice 2 thick (z in [0, 2]): the
+  // two widest directions are the chord (y) and the thickness (z), not the depth (x)
+  const double r = 1, thickness = 2;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> angle(-0.5 * 3.14159265358979323846, 0.5 * 3.14159265358979323846), height(0, thickness);
+  std::vector<Vec3> p;
+  std::vector<double> distance, level;
+  std::vector<std::size_t> piece;
+  for(std::size_t i = 0; i < 400; ++i)
+  {
+    const double t = angle(rng), z = height(rng);
+    p.push_back(Vec3(r * std::cos(t), r * std::sin(t), z));
+    distance.push_back(10 + z); // from a root below
+    level.push_back(10);        // no gradient across the piece
+    piece.push_back(i);
+  }
+  const psi::Principal_components frame = psi::principal_components(p, piece);
+  REQUIRE(std::abs(frame.vectors.col(1).z()) > 0.9);
+  const Vec3 g = psi::level_gradient(p, distance, piece, frame);
+  CHECK(g.z() > 0.99);
+  CHECK(psi::level_gradient(p, level, piece, frame).norm() == 0.0);
+
+  const std::pair<Vec3, double> c = psi::piece_centre(p, distance, piece);
+  CHECK(std::hypot(c.first.x(), c.first.y()) <= 0.05 * r);
+  CHECK(std::abs(c.second - r) <= 0.05 * r);
+  // without a gradient the arc is not found in the plane of the chord and the thickness: the
+  // centroid, 2 / pi of the radius off the axis
+  const std::pair<Vec3, double> flat = psi::piece_centre(p, level, piece);
+  CHECK(std::abs(flat.first.x() - 2 / 3.14159265358979323846 * r) <= 0.05 * r);
+}

@@ -221,22 +221,38 @@ inline std::size_t farthest_member(const std::vector<double>& d, const std::vect
   return best;
 }
 
-/// the axis point and radius of a piece: the centre of the circle fitted in the plane across
-/// the piece (its two widest directions) when the points lie on an arc of it of at least a
-/// quarter circle, which places the node on the axis of a tube scanned from one side; the
-/// centroid otherwise (a strip across a sheet). On a full ring both agree.
-inline std::pair<Vec3, double> piece_centre(const std::vector<Vec3>& positions, const std::vector<std::size_t>& points)
+/// the direction in which the distance from the root grows across a piece, when it does so
+/// steadily (the linear fit of the distance explains at least half its variance); zero
+/// otherwise.
+inline Vec3 level_gradient(const std::vector<Vec3>& positions, const std::vector<double>& distance,
+                           const std::vector<std::size_t>& points, const Principal_components& frame)
 {
-  const Principal_components frame = principal_components(positions, points);
-  const Vec3& mean = frame.mean;
-  double mean_distance = 0;
-  for(std::size_t i : points) mean_distance += (positions[i] - mean).norm();
-  mean_distance /= double(points.size());
-  if(points.size() < 6) return std::make_pair(mean, mean_distance);
+  double mean_d = 0;
+  for(std::size_t i : points) mean_d += distance[i];
+  mean_d /= double(points.size());
+  Vec3 c = Vec3::Zero();
+  double variance = 0;
+  for(std::size_t i : points)
+  {
+    c += (positions[i] - frame.mean) * (distance[i] - mean_d);
+    variance += (distance[i] - mean_d) * (distance[i] - mean_d);
+  }
+  // g = C^-1 c on the directions of the covariance C that the points span
+  Vec3 g = Vec3::Zero();
+  for(int k = 0; k < 3; ++k)
+    if(frame.values[k] > 1e-12 * frame.values[2]) g += frame.vectors.col(k) * (frame.vectors.col(k).dot(c) / frame.values[k]);
+  const double explained = g.dot(c); // the fit's share of the variance, times the variance
+  if(!(variance > 0) || explained < 0.5 * variance || !(g.norm() > 0)) return Vec3::Zero();
+  return g.normalized();
+}
 
-  const Vec3& lambda = frame.values; // increasing
-  if(!(lambda[1] > 0)) return std::make_pair(mean, mean_distance);
-  const Vec3 u = frame.vectors.col(2), v = frame.vectors.col(1);
+/// the centre and radius of the circle fitted to a piece in the plane through `mean` spanned
+/// by the orthonormal `u` and `v`, when the points lie on an arc of it of at least a quarter
+/// circle; false otherwise. `extent` is twice the standard deviation of the piece along its
+/// widest direction.
+inline bool fit_arc(const std::vector<Vec3>& positions, const std::vector<std::size_t>& points, const Vec3& mean,
+                    const Vec3& u, const Vec3& v, double extent, std::pair<Vec3, double>& centre)
+{
   // Kasa fit: x^2 + y^2 + D x + E y + F = 0 in least squares
   Eigen::MatrixXd A(points.size(), 3);
   Eigen::VectorXd b(points.size());
@@ -250,12 +266,11 @@ inline std::pair<Vec3, double> piece_centre(const std::vector<Vec3>& positions, 
   const Eigen::Vector3d s = A.colPivHouseholderQr().solve(b);
   const Eigen::VectorXd xs = A.col(0), ys = A.col(1);
   const double cx = -s[0] / 2, cy = -s[1] / 2, r2 = cx * cx + cy * cy - s[2];
-  if(!(r2 > 0) || !std::isfinite(r2)) return std::make_pair(mean, mean_distance);
+  if(!(r2 > 0) || !std::isfinite(r2)) return false;
   const double radius = std::sqrt(r2);
   // An arc: the points keep to the circle, which is not much wider than the piece itself
   // (a nearly straight strip fits a huge circle).
-  const double extent = 2 * std::sqrt(lambda[2] / double(points.size()));
-  if(radius > 2 * extent) return std::make_pair(mean, mean_distance);
+  if(radius > 2 * extent) return false;
   double residual = 0;
   for(std::size_t r = 0; r < points.size(); ++r)
   {
@@ -263,14 +278,51 @@ inline std::pair<Vec3, double> piece_centre(const std::vector<Vec3>& positions, 
     residual += std::abs(std::sqrt(x * x + y * y) - radius);
   }
   residual /= double(points.size());
-  if(residual > 0.25 * radius) return std::make_pair(mean, mean_distance);
+  if(residual > 0.25 * radius) return false;
   // The centre of an arc of about a quarter circle or more lies near the piece's box (a few
   // points on two parallel lines, the faces of a plate, fit a far-off circle).
   const double dx = xs.maxCoeff() - xs.minCoeff(), dy = ys.maxCoeff() - ys.minCoeff();
   if(cx < xs.minCoeff() - 0.25 * dx || cx > xs.maxCoeff() + 0.25 * dx ||
      cy < ys.minCoeff() - 0.25 * dy || cy > ys.maxCoeff() + 0.25 * dy)
-    return std::make_pair(mean, mean_distance);
-  return std::make_pair(Vec3(mean + cx * u + cy * v), radius);
+    return false;
+  centre = std::make_pair(Vec3(mean + cx * u + cy * v), radius);
+  return true;
+}
+
+/// the axis point and radius of a piece: the centre of the circle fitted across the piece
+/// when the points lie on an arc of at least a quarter circle (fit_arc()), which places the
+/// node on the axis of a tube scanned from one side; the centroid otherwise (a strip across
+/// a sheet). On a full ring both agree. The arc is sought in the plane of the two widest
+/// directions of the piece, or in the plane across the direction in which the distance from
+/// the root grows (level_gradient()) when the second widest direction is that one: a slice
+/// can be thicker than the depth of the arc of a branch seen from one side, and its two
+/// widest directions are then its chord and its thickness (a filled rectangle in that plane
+/// can pass for an arc, with its centre on the chord).
+inline std::pair<Vec3, double> piece_centre(const std::vector<Vec3>& positions, const std::vector<double>& distance,
+                                            const std::vector<std::size_t>& points)
+{
+  const Principal_components frame = principal_components(positions, points);
+  const Vec3& mean = frame.mean;
+  double mean_distance = 0;
+  for(std::size_t i : points) mean_distance += (positions[i] - mean).norm();
+  mean_distance /= double(points.size());
+  std::pair<Vec3, double> centre(mean, mean_distance);
+  if(points.size() < 6) return centre;
+
+  const Vec3& lambda = frame.values; // increasing
+  if(!(lambda[1] > 0)) return centre;
+  const Vec3 u = frame.vectors.col(2), v = frame.vectors.col(1);
+  const double extent = 2 * std::sqrt(lambda[2] / double(points.size()));
+  const Vec3 axis = level_gradient(positions, distance, points, frame);
+  if(axis.squaredNorm() > 0 && std::abs(v.dot(axis)) >= std::sqrt(0.5))
+  {
+    // the second widest direction is the thickness of the slice
+    const Vec3 across = (u - u.dot(axis) * axis).normalized();
+    fit_arc(positions, points, mean, across, axis.cross(across), extent, centre);
+  }
+  else
+    fit_arc(positions, points, mean, u, v, extent, centre);
+  return centre;
 }
 
 struct Piece_link { std::size_t a, b, count; double strength; };
@@ -673,7 +725,7 @@ inline Skeleton_graph level_set_skeleton(const std::vector<Vec3>& positions, con
   std::vector<double> node_radius(np);
   for(std::size_t p = 0; p < np; ++p)
   {
-    const std::pair<Vec3, double> c = piece_centre(positions, piece_points[p]);
+    const std::pair<Vec3, double> c = piece_centre(positions, distance, piece_points[p]);
     node_position[p] = c.first;
     node_radius[p] = (std::max)(c.second, average_spacing);
   }
