@@ -527,7 +527,7 @@ public:
     if(m_options.close_loops() && !m_surface_fallback && !level_sets())
       m_stats.loops_added = Point_set_skeletonization::internal::close_loops(
         m_graph, m_options.number_of_neighbors(), m_options.loop_distance_factor(), m_options.expected_genus(),
-        [&test](const Vec3& a, const Vec3& b) { return test.segment_is_inside(a, b); });
+        [&test](const Vec3& a, const Vec3& b) { return test.segment_is_inside(a, b); }, touching_vertices());
     if(prune_tubes && m_stats.loops_added > 0)
       m_stats.tube_pruned_branches += Point_set_skeletonization::internal::prune_branches_inside_tubes(m_graph, alongside);
     m_stats.smoothed_vertices = Point_set_skeletonization::internal::smooth_skeleton(m_graph, m_options.smoothing_passes());
@@ -561,15 +561,7 @@ public:
     fill_missing_radii(skeleton);
 
     // every input point, through its distinct point, to one vertex
-    std::vector<std::size_t> vertex_of_point = level_sets() ? band_vertices(old_to_new, vertex_positions)
-      : psi::assign_points_to_vertices(
-      m_positions, m_neighbors, m_shift.centroids,
-      psi::vertices_of_centroids(m_shift.centroids.size(), m_skeletal_points, m_graph_vertex_of_skeletal_point, old_to_new),
-      vertex_positions);
-    // the points of an added thin part belong to its vertices
-    for(std::size_t i = 0; i < m_thin_part_vertex.size(); ++i)
-      if(m_thin_part_vertex[i] != psi::no_index && old_to_new[m_thin_part_vertex[i]] != psi::no_index)
-        vertex_of_point[i] = old_to_new[m_thin_part_vertex[i]];
+    const std::vector<std::size_t> vertex_of_point = vertices_of_points(old_to_new, vertex_positions);
     for(std::size_t i = 0; i < m_input_to_internal.size(); ++i)
       skeleton[vertex_of_point[m_input_to_internal[i]]].correspondence.push_back(i);
 
@@ -736,6 +728,43 @@ private:
 
   // the vertex of each distinct point: its band's, or for the points of objects too small for a
   // skeleton, the nearest vertex
+  /// the vertex of every distinct point, numbered by `old_to_new` (`compact()`), at
+  /// `vertex_positions`
+  std::vector<std::size_t> vertices_of_points(const std::vector<std::size_t>& old_to_new,
+                                              const std::vector<Vec3>& vertex_positions) const
+  {
+    namespace psi = Point_set_skeletonization::internal;
+    std::vector<std::size_t> vertex_of_point = level_sets() ? band_vertices(old_to_new, vertex_positions)
+      : psi::assign_points_to_vertices(
+      m_positions, m_neighbors, m_shift.centroids,
+      psi::vertices_of_centroids(m_shift.centroids.size(), m_skeletal_points, m_graph_vertex_of_skeletal_point, old_to_new),
+      vertex_positions);
+    // the points of an added thin part belong to its vertices
+    for(std::size_t i = 0; i < m_thin_part_vertex.size(); ++i)
+      if(m_thin_part_vertex[i] != psi::no_index && old_to_new[m_thin_part_vertex[i]] != psi::no_index)
+        vertex_of_point[i] = old_to_new[m_thin_part_vertex[i]];
+    return vertex_of_point;
+  }
+
+  /// the pairs of live vertices of the graph whose points touch on the k-NN graph (none
+  /// when the graph has fewer than two endpoints, and loop forming nothing to join)
+  std::vector<std::pair<std::size_t, std::size_t> > touching_vertices() const
+  {
+    namespace psi = Point_set_skeletonization::internal;
+    std::vector<std::pair<std::size_t, std::size_t> > touching;
+    std::size_t endpoints = 0;
+    for(std::size_t v : m_graph.live_vertices()) if(m_graph.degree(v) == 1) ++endpoints;
+    if(endpoints < 2) return touching;
+    std::vector<std::size_t> old_to_new;
+    psi::compact(m_graph, old_to_new);
+    const std::vector<std::size_t> live = m_graph.live_vertices();
+    std::vector<Vec3> vertex_positions;
+    for(std::size_t v : live) vertex_positions.push_back(m_graph.vertices[v].position);
+    for(const psi::Band_contact& c : psi::band_contacts(vertices_of_points(old_to_new, vertex_positions), m_neighbors, live.size()))
+      if(c.strength >= psi::band_touching_strength) touching.emplace_back(live[c.a], live[c.b]);
+    return touching;
+  }
+
   std::vector<std::size_t> band_vertices(const std::vector<std::size_t>& old_to_new,
                                          const std::vector<Vec3>& vertex_positions) const
   {

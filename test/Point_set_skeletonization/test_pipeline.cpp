@@ -562,9 +562,9 @@ TEST_CASE("Bundled samples: the ring with arms has a loop, three junctions and t
   CHECK(ring.topology.junctions == 3);
   CHECK(ring.topology.endpoints == 3);
 
-  // a clenched fist: touching fingers let loop forming close a spurious loop through the
-  // palm; without loop forming its skeleton is one tree
-  const Run fist(read_xyz(PSS_EXAMPLE_DATA_DIR "/hand.xyz"), PSS::Parameters().close_loops(false));
+  // a clenched fist: touching fingers offer loop forming a loop through the palm, whose disk
+  // lies inside the fist, not round a hole; its skeleton is one tree
+  const Run fist(read_xyz(PSS_EXAMPLE_DATA_DIR "/hand.xyz"));
   check_skeleton_invariants(fist.skeleton, fist.points.size());
   CHECK(fist.topology.cycles == 0);
   CHECK(fist.topology.endpoints >= 3);

@@ -29,6 +29,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <numeric>
 #include <random>
 #include <set>
 #include <tuple>
@@ -924,6 +925,18 @@ Skeleton_graph emst_graph(const std::vector<Vec3>& p)
   return g;
 }
 
+// a shape with round holes of radius 0.5 round `centres`: a segment is inside unless it
+// passes through one of them
+psi::Segment_test holes_at(const std::vector<Vec3>& centres)
+{
+  return [centres](const Vec3& a, const Vec3& b) {
+    for(int i = 0; i <= 20; ++i)
+      for(const Vec3& c : centres)
+        if((a + (b - a) * (i / 20.0) - c).norm() < 0.5) return false;
+    return true;
+  };
+}
+
 } // namespace
 
 TEST_CASE("a circle with the EMST gap closes into one cycle of degree-2 vertices", "[loops]")
@@ -931,7 +944,8 @@ TEST_CASE("a circle with the EMST gap closes into one cycle of degree-2 vertices
   const std::vector<Vec3> p = ring_with_gap(Vec3(0, 0, 0), 40, 1.5, 0.3);
   Skeleton_graph g = emst_graph(p);
   REQUIRE(g.number_of_edges() == 39);
-  CHECK(psi::close_loops(g, 8, 2, -1, always_inside) == 1);
+  const psi::Segment_test hole = holes_at({Vec3(0, 0, 0)});
+  CHECK(psi::close_loops(g, 8, 2, -1, hole) == 1);
   CHECK(g.has_edge(0, 39));
   for(std::size_t v = 0; v < g.size(); ++v) CHECK(g.degree(v) == 2);
   CHECK(cycle_rank(g) == 1);
@@ -940,7 +954,7 @@ TEST_CASE("a circle with the EMST gap closes into one cycle of degree-2 vertices
   for(int genus : {1, 2})
   {
     Skeleton_graph h = emst_graph(p);
-    CHECK(psi::close_loops(h, 8, 2, genus, always_inside) == 1);
+    CHECK(psi::close_loops(h, 8, 2, genus, hole) == 1);
     CHECK(cycle_rank(h) == 1);
   }
 }
@@ -994,8 +1008,16 @@ TEST_CASE("two parallel fingers 0.5 r apart get no loop when the bridge is outsi
   Skeleton_graph copy = g;
   CHECK(psi::close_loops(g, 8, 2, -1, inside) == 0);
   CHECK(cycle_rank(g) == 0);
-  // without the inside test the tips would be joined
-  CHECK(psi::close_loops(copy, 8, 2, -1, always_inside) == 1);
+  // with the air ending before the tips (a handle) they are joined
+  const psi::Segment_test air_before_tips = [](const Vec3& a, const Vec3& b) {
+    for(int i = 0; i <= 10; ++i)
+    {
+      const Vec3 s = a + (b - a) * (i / 10.0);
+      if(s.x() > 0.3 && s.x() < 1.7 && std::abs(s.y()) < 0.2) return false;
+    }
+    return true;
+  };
+  CHECK(psi::close_loops(copy, 8, 2, -1, air_before_tips) == 1);
   CHECK(copy.has_edge(f1.back(), f2.back()));
 }
 
@@ -1022,7 +1044,8 @@ TEST_CASE("a genus-2 figure eight gets two independent cycles", "[loops]")
 
   Skeleton_graph g = emst_graph(p);
   REQUIRE(cycle_rank(g) == 0);
-  CHECK(psi::close_loops(g, 8, 2, -1, always_inside) == 2);
+  const psi::Segment_test holes = holes_at({Vec3(-2, 0, 0), Vec3(2, 0, 0)});
+  CHECK(psi::close_loops(g, 8, 2, -1, holes) == 2);
   CHECK(cycle_rank(g) == 2);
   CHECK(long(g.number_of_edges()) - long(g.number_of_live_vertices()) + 1 == 2);
   CHECK(g.has_edge(0, 39));
@@ -1030,8 +1053,66 @@ TEST_CASE("a genus-2 figure eight gets two independent cycles", "[loops]")
   check_simple_and_connected(g);
 
   Skeleton_graph h = emst_graph(p);
-  CHECK(psi::close_loops(h, 8, 2, 1, always_inside) == 1);
+  CHECK(psi::close_loops(h, 8, 2, 1, holes) == 1);
   CHECK(cycle_rank(h) == 1);
+}
+
+TEST_CASE("band contacts count the neighbour pairs between the points of two vertices", "[loops]")
+{
+  // 30 points on a line, each with its two neighbours on it (the ends: the next two), in
+  // three sets of 10: each pair of consecutive sets has 2 pairs across, 2 / (2 x 10)
+  psi::Neighbor_lists neighbors;
+  neighbors.k = 2;
+  std::vector<std::size_t> vertex(30);
+  for(std::size_t i = 0; i < 30; ++i)
+  {
+    vertex[i] = i / 10;
+    const std::size_t a = i == 0 ? 2 : i - 1, b = i == 29 ? 27 : i + 1;
+    neighbors.indices.push_back(a);
+    neighbors.indices.push_back(b);
+  }
+  const std::vector<psi::Band_contact> contacts = psi::band_contacts(vertex, neighbors, 3);
+  REQUIRE(contacts.size() == 2);
+  CHECK((contacts[0].a == 0 && contacts[0].b == 1));
+  CHECK((contacts[1].a == 1 && contacts[1].b == 2));
+  for(const psi::Band_contact& c : contacts) CHECK(c.strength == Approx(0.1));
+}
+
+TEST_CASE("a loop is closed only round a hole of the shape", "[loops]")
+{
+  // the same ring across a plate (every segment inside): its disk is inside, no handle
+  Skeleton_graph plate = emst_graph(ring_with_gap(Vec3(0, 0, 0), 40, 1.5, 0.3));
+  CHECK(psi::close_loops(plate, 8, 2, -1, always_inside) == 0);
+  CHECK(cycle_rank(plate) == 0);
+
+  Skeleton_graph ring = emst_graph(ring_with_gap(Vec3(0, 0, 0), 40, 1.5, 0.3));
+  std::vector<std::size_t> cycle(40);
+  std::iota(cycle.begin(), cycle.end(), std::size_t(0));
+  CHECK(psi::cycle_goes_round_a_hole(ring, cycle, holes_at({Vec3(0, 0, 0)})));
+  CHECK_FALSE(psi::cycle_goes_round_a_hole(ring, cycle, always_inside));
+  // a hole beside the ring that only a few segments of the fan reach is not enough
+  CHECK_FALSE(psi::cycle_goes_round_a_hole(ring, cycle, holes_at({Vec3(0.9, 0, 0)})));
+  CHECK(psi::shortest_path(ring, 0, 39).size() == 40);
+  CHECK(psi::shortest_path(ring, 5, 5) == std::vector<std::size_t>(1, 5));
+}
+
+TEST_CASE("loose ends whose points touch close a gap too wide for the distance rule", "[loops]")
+{
+  // A gap of 7.5 steps (about 1 radian): the ends are 0.97 apart, 5.4 times less than the
+  // way round the ring, beyond twice the edge length and short of the ratio of 8.
+  const std::vector<Vec3> p = ring_with_gap(Vec3(0, 0, 0), 40, 7.5, 0.3);
+  const psi::Segment_test hole = holes_at({Vec3(0, 0, 0)});
+  Skeleton_graph g = emst_graph(p);
+  REQUIRE(g.number_of_edges() == 39);
+  CHECK(psi::close_loops(g, 8, 2, -1, hole) == 0);
+  // the touching pair must be two loose ends
+  CHECK(psi::close_loops(g, 8, 2, -1, hole, {{0, 20}, {20, 39}}) == 0);
+  CHECK(psi::close_loops(g, 8, 2, -1, hole, {{39, 0}}) == 1);
+  CHECK(g.has_edge(0, 39));
+  CHECK(cycle_rank(g) == 1);
+  // and still go round a hole
+  Skeleton_graph plate = emst_graph(p);
+  CHECK(psi::close_loops(plate, 8, 2, -1, always_inside, {{0, 39}}) == 0);
 }
 
 TEST_CASE("genus 1: the closest endpoints are joined even beyond the local edge rule", "[loops]")
@@ -1085,7 +1166,7 @@ TEST_CASE("after every stage the graph is simple and connected, and compact maps
   check_simple_and_connected(g);
   CHECK(cycle_rank(g) == 0);
 
-  CHECK(psi::close_loops(g, 8, 2, -1, always_inside) == 2);
+  CHECK(psi::close_loops(g, 8, 2, -1, holes_at({Vec3(-2, 0, 0), Vec3(2, 0, 0)})) == 2);
   check_simple_and_connected(g);
   CHECK(cycle_rank(g) == 2);
 

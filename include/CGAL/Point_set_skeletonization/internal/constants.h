@@ -112,6 +112,12 @@ constexpr double foliage_pruning_factor = 0.5;
 /// than the gap: a real handle, not a fold between two tips of one junction or a fingertip
 /// against the palm
 constexpr double loop_graph_distance_ratio = 8;
+/// the same where the points of the two vertices touch on the surface (the next slice of a
+/// tube): this many times
+constexpr double loop_touching_graph_distance_ratio = 4;
+/// the points of two vertices touch when their contact strength (neighbour pairs across over
+/// k times the mean size of the two sets) is at least this
+constexpr double band_touching_strength = 0.05;
 /// where no edge inside connects two parts of the spanning tree, the edges through the air
 /// are ranked by their length with the stretch outside counted this many times: the way along
 /// a noisy limb whose chain has a gap (a tenth of it outside) goes before the shorter way

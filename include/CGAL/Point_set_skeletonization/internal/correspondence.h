@@ -19,6 +19,8 @@
 #include <CGAL/Point_set_skeletonization/internal/Neighbor_search.h>
 #include <CGAL/Point_set_skeletonization/internal/pipeline_data.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <functional>
 #include <limits>
@@ -92,6 +94,46 @@ inline std::vector<std::size_t> assign_points_to_vertices(const std::vector<Vec3
     for(std::size_t i : unreached) label[i] = search.nearest(positions[i]);
   }
   return label;
+}
+
+/// two vertices `a < b` whose sets of points touch on the k-NN graph, and how much.
+struct Band_contact
+{
+  std::size_t a;
+  std::size_t b;
+  double strength;
+};
+
+/// the contacts between the sets of points of the vertices (`vertex_of_point`, labels below
+/// `number_of_vertices`). The strength is the number of neighbour pairs from one set to the
+/// other over k times the geometric mean of the sets' sizes: a few tenths for the next slice
+/// of a tube, near 0 where a finger touches the palm at one spot.
+inline std::vector<Band_contact> band_contacts(const std::vector<std::size_t>& vertex_of_point,
+                                               const Neighbor_lists& neighbors, std::size_t number_of_vertices)
+{
+  std::vector<double> size(number_of_vertices, 0);
+  for(std::size_t v : vertex_of_point) size[v] += 1;
+  // each vertex touches a few others: short lists, searched linearly
+  std::vector<std::vector<std::pair<std::size_t, double> > > across(number_of_vertices);
+  for(std::size_t i = 0; i < vertex_of_point.size(); ++i)
+    for(const std::size_t* it = neighbors.begin(i); it != neighbors.end(i); ++it)
+    {
+      const std::size_t a = (std::min)(vertex_of_point[i], vertex_of_point[*it]);
+      const std::size_t b = (std::max)(vertex_of_point[i], vertex_of_point[*it]);
+      if(a == b) continue;
+      auto found = std::find_if(across[a].begin(), across[a].end(),
+                                [b](const std::pair<std::size_t, double>& e) { return e.first == b; });
+      if(found == across[a].end()) across[a].emplace_back(b, 1.);
+      else found->second += 1;
+    }
+  std::vector<Band_contact> contacts;
+  for(std::size_t a = 0; a < number_of_vertices; ++a)
+  {
+    std::sort(across[a].begin(), across[a].end());
+    for(const auto& e : across[a])
+      contacts.push_back(Band_contact{a, e.first, e.second / (double(neighbors.k) * std::sqrt(size[a] * size[e.first]))});
+  }
+  return contacts;
 }
 
 } // namespace internal

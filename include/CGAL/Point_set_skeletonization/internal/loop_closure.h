@@ -25,6 +25,7 @@
 #include <functional>
 #include <limits>
 #include <queue>
+#include <set>
 #include <tuple>
 #include <utility>
 #include <vector>
@@ -62,12 +63,61 @@ inline bool graph_distance_at_least(const Skeleton_graph& g, std::size_t a, std:
   return true;
 }
 
-/// a pair of endpoints `a < b` that could be joined.
+/// the vertices of a shortest path from `a` to `b` in the graph, both included (empty when
+/// they are not connected).
+inline std::vector<std::size_t> shortest_path(const Skeleton_graph& g, std::size_t a, std::size_t b)
+{
+  typedef std::pair<double, std::size_t> Entry;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > queue;
+  std::vector<double> dist(g.size(), (std::numeric_limits<double>::max)());
+  std::vector<std::size_t> previous(g.size(), no_index);
+  dist[a] = 0;
+  queue.push(Entry(0., a));
+  while(!queue.empty())
+  {
+    const Entry top = queue.top();
+    queue.pop();
+    const std::size_t v = top.second;
+    if(top.first > dist[v]) continue;
+    if(v == b) break;
+    for(std::size_t w : g.adjacency[v])
+    {
+      const double d = top.first + g.length(v, w);
+      if(d < dist[w]) { dist[w] = d; previous[w] = v; queue.push(Entry(d, w)); }
+    }
+  }
+  std::vector<std::size_t> path;
+  if(a != b && previous[b] == no_index) return path;
+  for(std::size_t v = b; v != a; v = previous[v]) path.push_back(v);
+  path.push_back(a);
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
+/// true when the cycle through the vertices of `cycle` goes round a hole of the shape: most
+/// segments of the fan from the cycle's centroid to its vertices leave the shape. Two strands
+/// side by side in one tube, or a ring of vertices across a plate, span a disk that lies
+/// inside (but for a few segments where noise makes the inside test fail).
+inline bool cycle_goes_round_a_hole(const Skeleton_graph& g, const std::vector<std::size_t>& cycle,
+                                    const std::function<bool(const Vec3&, const Vec3&)>& segment_inside)
+{
+  Vec3 centre = Vec3::Zero();
+  for(std::size_t v : cycle) centre += g.vertices[v].position;
+  centre /= double(cycle.size());
+  std::size_t leaving = 0;
+  for(std::size_t v : cycle)
+    if(!segment_inside(centre, g.vertices[v].position)) ++leaving;
+  return 2 * leaving >= cycle.size();
+}
+
+/// a pair of vertices `a < b` that could be joined, where the way round through the graph
+/// is at least `ratio` times their distance.
 struct Loop_candidate
 {
   double length;
   std::size_t a;
   std::size_t b;
+  double ratio;
 
   bool operator<(const Loop_candidate& o) const
   {
@@ -125,8 +175,13 @@ inline std::vector<double> local_mean_edge_lengths(const Skeleton_graph& g, cons
 /// every such candidate is joined, shortest first, each endpoint at most once; with g >= 0
 /// at most g of them, and when g = 1 and none was joined, the closest endpoint pair whose
 /// segment is inside.
+/// The pairs of `touching` (vertices whose points touch on the surface, as the next slice of
+/// a tube does) are candidates too when one of them is an endpoint, at any distance, and
+/// need a graph distance of only `loop_touching_graph_distance_ratio` |ab|: the surface
+/// shows that the gap is a break in a tube, not two tips beside each other.
 inline std::size_t close_loops(Skeleton_graph& g, std::size_t k, double loop_factor, int expected_genus,
-                               const std::function<bool(const Vec3&, const Vec3&)>& segment_inside)
+                               const std::function<bool(const Vec3&, const Vec3&)>& segment_inside,
+                               const std::vector<std::pair<std::size_t, std::size_t> >& touching = {})
 {
   CGAL_precondition(expected_genus >= -1);
   if(expected_genus == 0) return 0;
@@ -150,7 +205,7 @@ inline std::size_t close_loops(Skeleton_graph& g, std::size_t k, double loop_fac
   for(std::size_t i = 0; i < endpoints.size(); ++i)
     for(std::size_t j = i + 1; j < endpoints.size(); ++j)
     {
-      const Loop_candidate c{g.length(endpoints[i], endpoints[j]), endpoints[i], endpoints[j]};
+      const Loop_candidate c{g.length(endpoints[i], endpoints[j]), endpoints[i], endpoints[j], loop_graph_distance_ratio};
       all_pairs.push_back(c);
       if(c.length <= threshold(i, endpoints[j], mean_edge[j])) candidates.push_back(c);
     }
@@ -162,8 +217,18 @@ inline std::size_t close_loops(Skeleton_graph& g, std::size_t k, double loop_fac
       if(is_endpoint[b] || b == endpoints[i]) continue;
       const double length = g.length(endpoints[i], b);
       if(length <= threshold(i, b, mean_edge[i]))
-        candidates.push_back(Loop_candidate{length, (std::min)(endpoints[i], b), (std::max)(endpoints[i], b)});
+        candidates.push_back(Loop_candidate{length, (std::min)(endpoints[i], b), (std::max)(endpoints[i], b),
+                                            loop_graph_distance_ratio});
     }
+  std::set<std::pair<std::size_t, std::size_t> > touching_pairs;
+  for(const auto& t : touching)
+    if(t.first != t.second && !g.vertices[t.first].removed && !g.vertices[t.second].removed &&
+       is_endpoint[t.first] && is_endpoint[t.second])
+      touching_pairs.insert(std::make_pair((std::min)(t.first, t.second), (std::max)(t.first, t.second)));
+  for(Loop_candidate& c : candidates)
+    if(touching_pairs.erase(std::make_pair(c.a, c.b))) c.ratio = loop_touching_graph_distance_ratio;
+  for(const auto& t : touching_pairs)
+    candidates.push_back(Loop_candidate{g.length(t.first, t.second), t.first, t.second, loop_touching_graph_distance_ratio});
   std::sort(candidates.begin(), candidates.end());
 
   const std::size_t limit = expected_genus < 0 ? (std::numeric_limits<std::size_t>::max)()
@@ -177,8 +242,9 @@ inline std::size_t close_loops(Skeleton_graph& g, std::size_t k, double loop_fac
     if((is_endpoint[c.a] && used[c.a]) || (is_endpoint[c.b] && used[c.b]) || g.has_edge(c.a, c.b)) continue;
     if(g.degree(c.a) != 1 && g.degree(c.b) != 1) continue;
     // The distance is taken on the current graph, so that an earlier loop counts.
-    if(!graph_distance_at_least(g, c.a, c.b, loop_graph_distance_ratio * c.length)) continue;
+    if(!graph_distance_at_least(g, c.a, c.b, c.ratio * c.length)) continue;
     if(!segment_inside(g.vertices[c.a].position, g.vertices[c.b].position)) continue;
+    if(!cycle_goes_round_a_hole(g, shortest_path(g, c.a, c.b), segment_inside)) continue;
     g.add_edge(c.a, c.b);
     used[c.a] = used[c.b] = 1;
     ++added;
