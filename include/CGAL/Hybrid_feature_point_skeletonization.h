@@ -748,10 +748,10 @@ private:
 
   /// the pairs of live vertices of the graph whose points touch on the k-NN graph (none
   /// when the graph has fewer than two endpoints, and loop forming nothing to join)
-  std::vector<std::pair<std::size_t, std::size_t> > touching_vertices() const
+  std::vector<Point_set_skeletonization::internal::Touching_vertices> touching_vertices() const
   {
     namespace psi = Point_set_skeletonization::internal;
-    std::vector<std::pair<std::size_t, std::size_t> > touching;
+    std::vector<psi::Touching_vertices> touching;
     std::size_t endpoints = 0;
     for(std::size_t v : m_graph.live_vertices()) if(m_graph.degree(v) == 1) ++endpoints;
     if(endpoints < 2) return touching;
@@ -760,8 +760,9 @@ private:
     const std::vector<std::size_t> live = m_graph.live_vertices();
     std::vector<Vec3> vertex_positions;
     for(std::size_t v : live) vertex_positions.push_back(m_graph.vertices[v].position);
-    for(const psi::Band_contact& c : psi::band_contacts(vertices_of_points(old_to_new, vertex_positions), m_neighbors, live.size()))
-      if(c.strength >= psi::band_touching_strength) touching.emplace_back(live[c.a], live[c.b]);
+    const std::vector<std::size_t> vertex_of_point = vertices_of_points(old_to_new, vertex_positions);
+    for(const psi::Band_contact& c : psi::band_contacts(m_positions, vertex_of_point, m_neighbors, live.size()))
+      if(c.strength >= psi::band_touching_strength) touching.push_back(psi::Touching_vertices{live[c.a], live[c.b], c.centre});
     return touching;
   }
 

@@ -29,7 +29,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <numeric>
 #include <random>
 #include <set>
 #include <tuple>
@@ -1071,11 +1070,16 @@ TEST_CASE("band contacts count the neighbour pairs between the points of two ver
     neighbors.indices.push_back(a);
     neighbors.indices.push_back(b);
   }
-  const std::vector<psi::Band_contact> contacts = psi::band_contacts(vertex, neighbors, 3);
+  std::vector<Vec3> positions;
+  for(std::size_t i = 0; i < 30; ++i) positions.push_back(Vec3(double(i), 0, 0));
+  const std::vector<psi::Band_contact> contacts = psi::band_contacts(positions, vertex, neighbors, 3);
   REQUIRE(contacts.size() == 2);
   CHECK((contacts[0].a == 0 && contacts[0].b == 1));
   CHECK((contacts[1].a == 1 && contacts[1].b == 2));
   for(const psi::Band_contact& c : contacts) CHECK(c.strength == Approx(0.1));
+  // the contact lies between the last point of one set and the first of the next
+  CHECK((contacts[0].centre - Vec3(9.5, 0, 0)).norm() < 1e-12);
+  CHECK((contacts[1].centre - Vec3(19.5, 0, 0)).norm() < 1e-12);
 }
 
 TEST_CASE("a loop is closed only round a hole of the shape", "[loops]")
@@ -1085,13 +1089,12 @@ TEST_CASE("a loop is closed only round a hole of the shape", "[loops]")
   CHECK(psi::close_loops(plate, 8, 2, -1, always_inside) == 0);
   CHECK(cycle_rank(plate) == 0);
 
-  Skeleton_graph ring = emst_graph(ring_with_gap(Vec3(0, 0, 0), 40, 1.5, 0.3));
-  std::vector<std::size_t> cycle(40);
-  std::iota(cycle.begin(), cycle.end(), std::size_t(0));
-  CHECK(psi::cycle_goes_round_a_hole(ring, cycle, holes_at({Vec3(0, 0, 0)})));
-  CHECK_FALSE(psi::cycle_goes_round_a_hole(ring, cycle, always_inside));
+  const std::vector<Vec3> cycle = ring_with_gap(Vec3(0, 0, 0), 40, 1.5, 0.3);
+  CHECK(psi::cycle_goes_round_a_hole(cycle, holes_at({Vec3(0, 0, 0)})));
+  CHECK_FALSE(psi::cycle_goes_round_a_hole(cycle, always_inside));
   // a hole beside the ring that only a few segments of the fan reach is not enough
-  CHECK_FALSE(psi::cycle_goes_round_a_hole(ring, cycle, holes_at({Vec3(0.9, 0, 0)})));
+  CHECK_FALSE(psi::cycle_goes_round_a_hole(cycle, holes_at({Vec3(0.9, 0, 0)})));
+  const Skeleton_graph ring = emst_graph(cycle);
   CHECK(psi::shortest_path(ring, 0, 39).size() == 40);
   CHECK(psi::shortest_path(ring, 5, 5) == std::vector<std::size_t>(1, 5));
 }
@@ -1106,13 +1109,36 @@ TEST_CASE("loose ends whose points touch close a gap too wide for the distance r
   REQUIRE(g.number_of_edges() == 39);
   CHECK(psi::close_loops(g, 8, 2, -1, hole) == 0);
   // the touching pair must be two loose ends
-  CHECK(psi::close_loops(g, 8, 2, -1, hole, {{0, 20}, {20, 39}}) == 0);
-  CHECK(psi::close_loops(g, 8, 2, -1, hole, {{39, 0}}) == 1);
+  const Vec3 contact = p[0] + p[39];   // the middle of the gap, on the circle (|p| = 1)
+  const Vec3 gap_middle = contact.normalized();
+  CHECK(psi::close_loops(g, 8, 2, -1, hole, {{0, 20, contact}, {20, 39, contact}}) == 0);
+  CHECK(psi::close_loops(g, 8, 2, -1, hole, {{39, 0, gap_middle}}) == 1);
   CHECK(g.has_edge(0, 39));
   CHECK(cycle_rank(g) == 1);
   // and still go round a hole
   Skeleton_graph plate = emst_graph(p);
-  CHECK(psi::close_loops(plate, 8, 2, -1, always_inside, {{0, 39}}) == 0);
+  CHECK(psi::close_loops(plate, 8, 2, -1, always_inside, {{0, 39, gap_middle}}) == 0);
+
+  // a bent tube: the chord between the ends leaves the shape near its middle (0.87 from the
+  // centre), the way through the centre of the contact (on the circle) does not
+  const Vec3 chord_middle = 0.5 * (p[0] + p[39]);
+  const psi::Segment_test bent = [&](const Vec3& a, const Vec3& b) {
+    for(int i = 0; i <= 20; ++i)
+    {
+      const Vec3 s = a + (b - a) * (i / 20.0);
+      if(s.norm() < 0.5 || (s - chord_middle).norm() < 0.08) return false;
+    }
+    return true;
+  };
+  Skeleton_graph tube = emst_graph(p);
+  CHECK(psi::close_loops(tube, 8, 2, -1, bent, {{0, 39, chord_middle}}) == 0);
+  CHECK(psi::close_loops(tube, 8, 2, -1, bent, {{0, 39, gap_middle}}) == 1);
+  REQUIRE(tube.size() == 41);
+  CHECK(tube.has_edge(0, 40));
+  CHECK(tube.has_edge(40, 39));
+  CHECK((tube.vertices[40].position - gap_middle).norm() < 1e-12);
+  CHECK(cycle_rank(tube) == 1);
+  check_simple_and_connected(tube);
 }
 
 TEST_CASE("genus 1: the closest endpoints are joined even beyond the local edge rule", "[loops]")

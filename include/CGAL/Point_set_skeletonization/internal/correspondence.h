@@ -96,42 +96,49 @@ inline std::vector<std::size_t> assign_points_to_vertices(const std::vector<Vec3
   return label;
 }
 
-/// two vertices `a < b` whose sets of points touch on the k-NN graph, and how much.
+/// two vertices `a < b` whose sets of points touch on the k-NN graph, how much, and where:
+/// the mean of the midpoints of the neighbour pairs across (for two slices of a tube, a ring
+/// round it, whose mean lies on its axis).
 struct Band_contact
 {
   std::size_t a;
   std::size_t b;
   double strength;
+  Vec3 centre;
 };
 
-/// the contacts between the sets of points of the vertices (`vertex_of_point`, labels below
-/// `number_of_vertices`). The strength is the number of neighbour pairs from one set to the
-/// other over k times the geometric mean of the sets' sizes: a few tenths for the next slice
-/// of a tube, near 0 where a finger touches the palm at one spot.
-inline std::vector<Band_contact> band_contacts(const std::vector<std::size_t>& vertex_of_point,
+/// the contacts between the sets of points (at `positions`) of the vertices (`vertex_of_point`,
+/// labels below `number_of_vertices`). The strength is the number of neighbour pairs from one
+/// set to the other over k times the geometric mean of the sets' sizes: 0.05 to 0.4 between
+/// consecutive slices of a tube, near 0 where a finger touches the palm at one spot.
+inline std::vector<Band_contact> band_contacts(const std::vector<Vec3>& positions,
+                                               const std::vector<std::size_t>& vertex_of_point,
                                                const Neighbor_lists& neighbors, std::size_t number_of_vertices)
 {
   std::vector<double> size(number_of_vertices, 0);
   for(std::size_t v : vertex_of_point) size[v] += 1;
-  // each vertex touches a few others: short lists, searched linearly
-  std::vector<std::vector<std::pair<std::size_t, double> > > across(number_of_vertices);
+  // each vertex touches a few others: short lists, searched linearly; each entry holds the
+  // other vertex, the number of pairs across and the sum of their midpoints
+  struct Across { std::size_t b; double pairs; Vec3 midpoints; };
+  std::vector<std::vector<Across> > across(number_of_vertices);
   for(std::size_t i = 0; i < vertex_of_point.size(); ++i)
     for(const std::size_t* it = neighbors.begin(i); it != neighbors.end(i); ++it)
     {
       const std::size_t a = (std::min)(vertex_of_point[i], vertex_of_point[*it]);
       const std::size_t b = (std::max)(vertex_of_point[i], vertex_of_point[*it]);
       if(a == b) continue;
-      auto found = std::find_if(across[a].begin(), across[a].end(),
-                                [b](const std::pair<std::size_t, double>& e) { return e.first == b; });
-      if(found == across[a].end()) across[a].emplace_back(b, 1.);
-      else found->second += 1;
+      const Vec3 midpoint = 0.5 * (positions[i] + positions[*it]);
+      auto found = std::find_if(across[a].begin(), across[a].end(), [b](const Across& e) { return e.b == b; });
+      if(found == across[a].end()) across[a].push_back(Across{b, 1., midpoint});
+      else { found->pairs += 1; found->midpoints += midpoint; }
     }
   std::vector<Band_contact> contacts;
   for(std::size_t a = 0; a < number_of_vertices; ++a)
   {
-    std::sort(across[a].begin(), across[a].end());
-    for(const auto& e : across[a])
-      contacts.push_back(Band_contact{a, e.first, e.second / (double(neighbors.k) * std::sqrt(size[a] * size[e.first]))});
+    std::sort(across[a].begin(), across[a].end(), [](const Across& x, const Across& y) { return x.b < y.b; });
+    for(const Across& e : across[a])
+      contacts.push_back(Band_contact{a, e.b, e.pairs / (double(neighbors.k) * std::sqrt(size[a] * size[e.b])),
+                                      Vec3(e.midpoints / e.pairs)});
   }
   return contacts;
 }

@@ -25,7 +25,6 @@
 #include <functional>
 #include <limits>
 #include <queue>
-#include <set>
 #include <tuple>
 #include <utility>
 #include <vector>
@@ -94,30 +93,40 @@ inline std::vector<std::size_t> shortest_path(const Skeleton_graph& g, std::size
   return path;
 }
 
-/// true when the cycle through the vertices of `cycle` goes round a hole of the shape: most
-/// segments of the fan from the cycle's centroid to its vertices leave the shape. Two strands
+/// true when the closed polygon through `cycle` goes round a hole of the shape: at least half
+/// of the segments of the fan from its centroid to its corners leave the shape. Two strands
 /// side by side in one tube, or a ring of vertices across a plate, span a disk that lies
 /// inside (but for a few segments where noise makes the inside test fail).
-inline bool cycle_goes_round_a_hole(const Skeleton_graph& g, const std::vector<std::size_t>& cycle,
-                                    const std::function<bool(const Vec3&, const Vec3&)>& segment_inside)
+inline bool cycle_goes_round_a_hole(const std::vector<Vec3>& cycle, const Segment_test& segment_inside)
 {
   Vec3 centre = Vec3::Zero();
-  for(std::size_t v : cycle) centre += g.vertices[v].position;
+  for(const Vec3& p : cycle) centre += p;
   centre /= double(cycle.size());
   std::size_t leaving = 0;
-  for(std::size_t v : cycle)
-    if(!segment_inside(centre, g.vertices[v].position)) ++leaving;
+  for(const Vec3& p : cycle)
+    if(!segment_inside(centre, p)) ++leaving;
   return 2 * leaving >= cycle.size();
 }
 
+/// two vertices whose input points touch on the k-NN graph, and the centre of the contact.
+struct Touching_vertices
+{
+  std::size_t a;
+  std::size_t b;
+  Vec3 contact;
+};
+
 /// a pair of vertices `a < b` that could be joined, where the way round through the graph
-/// is at least `ratio` times their distance.
+/// must be at least `ratio` times their distance; `through_contact`: where their segment
+/// leaves the shape, the segments to and from `contact` may join them instead.
 struct Loop_candidate
 {
   double length;
   std::size_t a;
   std::size_t b;
-  double ratio;
+  double ratio = loop_graph_distance_ratio;
+  bool through_contact = false;
+  Vec3 contact = Vec3::Zero();
 
   bool operator<(const Loop_candidate& o) const
   {
@@ -171,17 +180,17 @@ inline std::vector<double> local_mean_edge_lengths(const Skeleton_graph& g, cons
 /// 2 max(r(a), r(b))), where ē averages the edges around the `k` nearest vertices and r is the
 /// local radius. It is joined only if the graph distance is at least
 /// `loop_graph_distance_ratio` |ab| (a real loop, not a fold between sibling tips) and
-/// `segment_inside(a, b)` holds (no bridge through the air). With `expected_genus` = -1
-/// every such candidate is joined, shortest first, each endpoint at most once; with g >= 0
-/// at most g of them, and when g = 1 and none was joined, the closest endpoint pair whose
-/// segment is inside.
-/// The pairs of `touching` (vertices whose points touch on the surface, as the next slice of
-/// a tube does) are candidates too when one of them is an endpoint, at any distance, and
-/// need a graph distance of only `loop_touching_graph_distance_ratio` |ab|: the surface
-/// shows that the gap is a break in a tube, not two tips beside each other.
+/// `segment_inside(a, b)` holds (no bridge through the air), and the new cycle goes round a
+/// hole (`cycle_goes_round_a_hole()`). With `expected_genus` = -1 every such candidate is
+/// joined, shortest first, each endpoint at most once; with g >= 0 at most g of them, and
+/// when g = 1 and none was joined, the closest endpoint pair whose segment is inside.
+/// Two endpoints of `touching` (their input points touch on the surface, as the two sides of
+/// a break in a tube do) are candidates too, at any distance, and need a graph distance of
+/// only `loop_touching_graph_distance_ratio` |ab|; where their segment leaves the shape (a
+/// bent tube), they are joined through a new vertex at the centre of their contact.
 inline std::size_t close_loops(Skeleton_graph& g, std::size_t k, double loop_factor, int expected_genus,
-                               const std::function<bool(const Vec3&, const Vec3&)>& segment_inside,
-                               const std::vector<std::pair<std::size_t, std::size_t> >& touching = {})
+                               const Segment_test& segment_inside,
+                               const std::vector<Touching_vertices>& touching = {})
 {
   CGAL_precondition(expected_genus >= -1);
   if(expected_genus == 0) return 0;
@@ -205,7 +214,7 @@ inline std::size_t close_loops(Skeleton_graph& g, std::size_t k, double loop_fac
   for(std::size_t i = 0; i < endpoints.size(); ++i)
     for(std::size_t j = i + 1; j < endpoints.size(); ++j)
     {
-      const Loop_candidate c{g.length(endpoints[i], endpoints[j]), endpoints[i], endpoints[j], loop_graph_distance_ratio};
+      const Loop_candidate c{g.length(endpoints[i], endpoints[j]), endpoints[i], endpoints[j]};
       all_pairs.push_back(c);
       if(c.length <= threshold(i, endpoints[j], mean_edge[j])) candidates.push_back(c);
     }
@@ -217,18 +226,20 @@ inline std::size_t close_loops(Skeleton_graph& g, std::size_t k, double loop_fac
       if(is_endpoint[b] || b == endpoints[i]) continue;
       const double length = g.length(endpoints[i], b);
       if(length <= threshold(i, b, mean_edge[i]))
-        candidates.push_back(Loop_candidate{length, (std::min)(endpoints[i], b), (std::max)(endpoints[i], b),
-                                            loop_graph_distance_ratio});
+        candidates.push_back(Loop_candidate{length, (std::min)(endpoints[i], b), (std::max)(endpoints[i], b)});
     }
-  std::set<std::pair<std::size_t, std::size_t> > touching_pairs;
-  for(const auto& t : touching)
-    if(t.first != t.second && !g.vertices[t.first].removed && !g.vertices[t.second].removed &&
-       is_endpoint[t.first] && is_endpoint[t.second])
-      touching_pairs.insert(std::make_pair((std::min)(t.first, t.second), (std::max)(t.first, t.second)));
-  for(Loop_candidate& c : candidates)
-    if(touching_pairs.erase(std::make_pair(c.a, c.b))) c.ratio = loop_touching_graph_distance_ratio;
-  for(const auto& t : touching_pairs)
-    candidates.push_back(Loop_candidate{g.length(t.first, t.second), t.first, t.second, loop_touching_graph_distance_ratio});
+  for(const Touching_vertices& t : touching)
+  {
+    if(t.a == t.b || !is_endpoint[t.a] || !is_endpoint[t.b]) continue;
+    Loop_candidate c{g.length(t.a, t.b), (std::min)(t.a, t.b), (std::max)(t.a, t.b)};
+    c.ratio = loop_touching_graph_distance_ratio;
+    c.through_contact = true;
+    c.contact = t.contact;
+    auto same = std::find_if(candidates.begin(), candidates.end(),
+                             [&c](const Loop_candidate& o) { return o.a == c.a && o.b == c.b; });
+    if(same == candidates.end()) candidates.push_back(c);
+    else *same = c;
+  }
   std::sort(candidates.begin(), candidates.end());
 
   const std::size_t limit = expected_genus < 0 ? (std::numeric_limits<std::size_t>::max)()
@@ -243,9 +254,24 @@ inline std::size_t close_loops(Skeleton_graph& g, std::size_t k, double loop_fac
     if(g.degree(c.a) != 1 && g.degree(c.b) != 1) continue;
     // The distance is taken on the current graph, so that an earlier loop counts.
     if(!graph_distance_at_least(g, c.a, c.b, c.ratio * c.length)) continue;
-    if(!segment_inside(g.vertices[c.a].position, g.vertices[c.b].position)) continue;
-    if(!cycle_goes_round_a_hole(g, shortest_path(g, c.a, c.b), segment_inside)) continue;
-    g.add_edge(c.a, c.b);
+    const Vec3 pa = g.vertices[c.a].position, pb = g.vertices[c.b].position;
+    const bool direct = segment_inside(pa, pb);
+    if(!direct && !(c.through_contact && segment_inside(pa, c.contact) && segment_inside(c.contact, pb))) continue;
+    std::vector<Vec3> cycle;
+    for(std::size_t v : shortest_path(g, c.a, c.b)) cycle.push_back(g.vertices[v].position);
+    if(!direct) cycle.push_back(c.contact);
+    if(!cycle_goes_round_a_hole(cycle, segment_inside)) continue;
+    if(direct) g.add_edge(c.a, c.b);
+    else
+    {
+      Skeleton_graph::Vertex middle;
+      middle.position = c.contact;
+      middle.radius = 0.5 * (g.vertices[c.a].radius + g.vertices[c.b].radius);
+      middle.group = g.vertices[c.a].group;
+      const std::size_t m = g.add_vertex(middle);
+      g.add_edge(c.a, m);
+      g.add_edge(m, c.b);
+    }
     used[c.a] = used[c.b] = 1;
     ++added;
   }
