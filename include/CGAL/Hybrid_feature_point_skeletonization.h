@@ -726,8 +726,6 @@ private:
     end_stage(Stage_graph, 0.88);
   }
 
-  // the vertex of each distinct point: its band's, or for the points of objects too small for a
-  // skeleton, the nearest vertex
   /// the vertex of every distinct point, numbered by `old_to_new` (`compact()`), at
   /// `vertex_positions`
   std::vector<std::size_t> vertices_of_points(const std::vector<std::size_t>& old_to_new,
@@ -752,12 +750,12 @@ private:
   {
     namespace psi = Point_set_skeletonization::internal;
     std::vector<psi::Touching_vertices> touching;
+    const std::vector<std::size_t> live = m_graph.live_vertices();
     std::size_t endpoints = 0;
-    for(std::size_t v : m_graph.live_vertices()) if(m_graph.degree(v) == 1) ++endpoints;
+    for(std::size_t v : live) if(m_graph.degree(v) == 1) ++endpoints;
     if(endpoints < 2) return touching;
     std::vector<std::size_t> old_to_new;
     psi::compact(m_graph, old_to_new);
-    const std::vector<std::size_t> live = m_graph.live_vertices();
     std::vector<Vec3> vertex_positions;
     for(std::size_t v : live) vertex_positions.push_back(m_graph.vertices[v].position);
     const std::vector<std::size_t> vertex_of_point = vertices_of_points(old_to_new, vertex_positions);
@@ -766,6 +764,8 @@ private:
     return touching;
   }
 
+  // the vertex of each distinct point: its band's, or for the points of objects too small for a
+  // skeleton, the nearest vertex
   std::vector<std::size_t> band_vertices(const std::vector<std::size_t>& old_to_new,
                                          const std::vector<Vec3>& vertex_positions) const
   {

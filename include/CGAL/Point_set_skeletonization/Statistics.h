@@ -99,7 +99,7 @@ struct Statistics
   std::size_t tube_pruned_branches = 0;  ///< terminal branches removed because their tip lies inside the tube of another part
   std::size_t thin_parts_added = 0;      ///< parts that the skeleton did not reach, given a skeleton of their own (`Parameters::complete_thin_parts()`)
   std::size_t merged_junctions = 0;      ///< over-junction merges
-  std::size_t loops_added = 0;           ///< edges added by loop forming
+  std::size_t loops_added = 0;           ///< loops formed by loop forming (each one edge, or two through a new vertex)
   std::size_t smoothed_vertices = 0;     ///< vertices moved by smoothing
   std::size_t skeleton_vertices = 0;     ///< vertices of the result
   std::size_t skeleton_edges = 0;        ///< edges of the result

@@ -174,9 +174,9 @@ inline std::vector<double> local_mean_edge_lengths(const Skeleton_graph& g, cons
 }
 
 /// joins endpoints to form the loops of a shape with handles (Section 6.4) and returns the
-/// number of edges added. A candidate is an endpoint a and another vertex b (an endpoint, as
-/// in the paper, or an inner vertex: with two handles or more the spanning tree can end both
-/// loose ends of a handle against chains) with |ab| <= loop_factor max((ē(a) + ē(b)) / 2,
+/// number of loops formed (each one edge, or two through a contact). A candidate is an
+/// endpoint a and another vertex b (an endpoint, as in the paper, or an inner vertex: with two
+/// handles or more the spanning tree can end both loose ends of a handle against chains) with |ab| <= loop_factor max((ē(a) + ē(b)) / 2,
 /// 2 max(r(a), r(b))), where ē averages the edges around the `k` nearest vertices and r is the
 /// local radius. It is joined only if the graph distance is at least
 /// `loop_graph_distance_ratio` |ab| (a real loop, not a fold between sibling tips) and
