@@ -33,43 +33,17 @@ namespace CGAL {
 namespace Point_set_skeletonization {
 namespace internal {
 
-/// true when the graph distance between `a` and `b` is at least `bound` (or infinite).
-/// Dijkstra from `a` stops as soon as the frontier reaches `bound`.
-inline bool graph_distance_at_least(const Skeleton_graph& g, std::size_t a, std::size_t b, double bound)
+/// the graph distance from `a` to `b`, by Dijkstra from `a`, which stops as soon as the
+/// frontier reaches `bound` (the distance is then infinite, as when `b` is not connected);
+/// `previous`, when given, gets each reached vertex's predecessor on its shortest path.
+inline double graph_distance(const Skeleton_graph& g, std::size_t a, std::size_t b, double bound,
+                             std::vector<std::size_t>* previous = nullptr)
 {
-  if(a == b) return bound <= 0;
+  const double infinity = std::numeric_limits<double>::infinity();
   typedef std::pair<double, std::size_t> Entry;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > queue;
-  std::vector<double> dist(g.size(), (std::numeric_limits<double>::max)());
-  std::vector<char> done(g.size(), 0);
-  dist[a] = 0;
-  queue.push(Entry(0., a));
-  while(!queue.empty())
-  {
-    const Entry top = queue.top();
-    queue.pop();
-    const std::size_t v = top.second;
-    if(done[v]) continue;
-    done[v] = 1;
-    if(top.first >= bound) return true;
-    if(v == b) return false;
-    for(std::size_t w : g.adjacency[v])
-    {
-      const double d = top.first + g.length(v, w);
-      if(d < dist[w]) { dist[w] = d; queue.push(Entry(d, w)); }
-    }
-  }
-  return true;
-}
-
-/// the vertices of a shortest path from `a` to `b` in the graph, both included (empty when
-/// they are not connected).
-inline std::vector<std::size_t> shortest_path(const Skeleton_graph& g, std::size_t a, std::size_t b)
-{
-  typedef std::pair<double, std::size_t> Entry;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > queue;
-  std::vector<double> dist(g.size(), (std::numeric_limits<double>::max)());
-  std::vector<std::size_t> previous(g.size(), no_index);
+  std::vector<double> dist(g.size(), infinity);
+  if(previous) previous->assign(g.size(), no_index);
   dist[a] = 0;
   queue.push(Entry(0., a));
   while(!queue.empty())
@@ -78,15 +52,31 @@ inline std::vector<std::size_t> shortest_path(const Skeleton_graph& g, std::size
     queue.pop();
     const std::size_t v = top.second;
     if(top.first > dist[v]) continue;
-    if(v == b) break;
+    if(top.first >= bound) return infinity;
+    if(v == b) return top.first;
     for(std::size_t w : g.adjacency[v])
     {
       const double d = top.first + g.length(v, w);
-      if(d < dist[w]) { dist[w] = d; previous[w] = v; queue.push(Entry(d, w)); }
+      if(d < dist[w]) { dist[w] = d; if(previous) (*previous)[w] = v; queue.push(Entry(d, w)); }
     }
   }
+  return infinity;
+}
+
+/// true when the graph distance between `a` and `b` is at least `bound` (or infinite).
+inline bool graph_distance_at_least(const Skeleton_graph& g, std::size_t a, std::size_t b, double bound)
+{
+  return graph_distance(g, a, b, bound) >= bound;
+}
+
+/// the vertices of a shortest path from `a` to `b` in the graph, both included (empty when
+/// they are not connected).
+inline std::vector<std::size_t> shortest_path(const Skeleton_graph& g, std::size_t a, std::size_t b)
+{
+  std::vector<std::size_t> previous;
   std::vector<std::size_t> path;
-  if(a != b && previous[b] == no_index) return path;
+  if(graph_distance(g, a, b, std::numeric_limits<double>::infinity(), &previous) == std::numeric_limits<double>::infinity())
+    return path;
   for(std::size_t v = b; v != a; v = previous[v]) path.push_back(v);
   path.push_back(a);
   std::reverse(path.begin(), path.end());
