@@ -1094,6 +1094,39 @@ TEST_CASE("a loop is closed only round a hole of the shape", "[loops]")
   CHECK_FALSE(psi::cycle_goes_round_a_hole(cycle, always_inside));
   // a hole beside the ring that only a few segments of the fan reach is not enough
   CHECK_FALSE(psi::cycle_goes_round_a_hole(cycle, holes_at({Vec3(0.9, 0, 0)})));
+
+  // a ring tube: radius 3 round the z axis, tube radius 0.5
+  const psi::Segment_test in_ring_tube = [](const Vec3& a, const Vec3& b) {
+    for(int i = 0; i <= 20; ++i)
+    {
+      const Vec3 p = a + (b - a) * (i / 20.0);
+      if(std::hypot(std::hypot(p.x(), p.y()) - 3, p.z()) > 0.5) return false;
+    }
+    return true;
+  };
+  std::vector<Vec3> axis, hairpin;
+  for(int i = 0; i < 60; ++i) axis.push_back(Vec3(3 * std::cos(2 * pi * i / 60), 3 * std::sin(2 * pi * i / 60), 0));
+  CHECK(psi::cycle_goes_round_a_hole(axis, in_ring_tube));
+  // two strands side by side along half of the tube, joined at both ends: their centroid lies
+  // outside the bend, so the fan leaves the tube, but every strand has its twin beside it
+  for(int i = 0; i <= 20; ++i) hairpin.push_back(Vec3(2.8 * std::cos(pi * i / 20), 2.8 * std::sin(pi * i / 20), 0));
+  for(int i = 20; i >= 0; --i) hairpin.push_back(Vec3(3.2 * std::cos(pi * i / 20), 3.2 * std::sin(pi * i / 20), 0));
+  Vec3 centroid = Vec3::Zero();
+  for(const Vec3& p : hairpin) centroid += p / double(hairpin.size());
+  CHECK_FALSE(in_ring_tube(centroid, centroid));
+  CHECK_FALSE(psi::cycle_goes_round_a_hole(hairpin, in_ring_tube));
+  // the first ring as the axis of a thick tube round a small hole (tube radius 0.7, hole
+  // radius 0.3): chords across a quarter of it stay inside, yet no corner has a twin
+  const psi::Segment_test in_thick_ring = [](const Vec3& a, const Vec3& b) {
+    for(int i = 0; i <= 20; ++i)
+    {
+      const Vec3 p = a + (b - a) * (i / 20.0);
+      if(std::hypot(std::hypot(p.x(), p.y()) - 1, p.z()) > 0.7) return false;
+    }
+    return true;
+  };
+  CHECK(in_thick_ring(cycle[0], cycle[10]));
+  CHECK(psi::cycle_goes_round_a_hole(cycle, in_thick_ring));
   const Skeleton_graph ring = emst_graph(cycle);
   CHECK(psi::shortest_path(ring, 0, 39).size() == 40);
   CHECK(psi::shortest_path(ring, 5, 5) == std::vector<std::size_t>(1, 5));
@@ -1108,13 +1141,18 @@ TEST_CASE("loose ends whose points touch close a gap too wide for the distance r
   Skeleton_graph g = emst_graph(p);
   REQUIRE(g.number_of_edges() == 39);
   CHECK(psi::close_loops(g, 8, 2, -1, hole) == 0);
-  // the touching pair must be two loose ends
-  const Vec3 contact = p[0] + p[39];   // the middle of the gap, on the circle (|p| = 1)
-  const Vec3 gap_middle = contact.normalized();
-  CHECK(psi::close_loops(g, 8, 2, -1, hole, {{0, 20, contact}, {20, 39, contact}}) == 0);
+  // the touching pair needs a loose end: vertices 1 and 38, next to the ends, are 4.2 times
+  // closer than the way round, and both inner
+  const Vec3 gap_middle = (p[0] + p[39]).normalized();   // on the circle (|p| = 1)
+  CHECK(psi::close_loops(g, 8, 2, -1, hole, {{1, 38, gap_middle}}) == 0);
   CHECK(psi::close_loops(g, 8, 2, -1, hole, {{39, 0, gap_middle}}) == 1);
   CHECK(g.has_edge(0, 39));
   CHECK(cycle_rank(g) == 1);
+  // a loose end and the inside of the chain it faces (4.7 times closer than the way round)
+  Skeleton_graph chain = emst_graph(p);
+  CHECK(psi::close_loops(chain, 8, 2, -1, hole, {{38, 0, gap_middle}}) == 1);
+  CHECK(chain.has_edge(0, 38));
+  CHECK(cycle_rank(chain) == 1);
   // and still go round a hole
   Skeleton_graph plate = emst_graph(p);
   CHECK(psi::close_loops(plate, 8, 2, -1, always_inside, {{0, 39, gap_middle}}) == 0);

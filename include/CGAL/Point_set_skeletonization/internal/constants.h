@@ -118,6 +118,10 @@ constexpr double loop_touching_graph_distance_ratio = 4;
 /// the points of two vertices touch when their contact strength (neighbour pairs across over
 /// k times the mean size of the two sets) is at least this
 constexpr double band_touching_strength = 0.05;
+/// two corners of a cycle are twins (two strands side by side) when the way between them
+/// along the cycle is at least this many times their distance: never on a circle (pi / 2 at
+/// most), all along two strands that run side by side
+constexpr double cycle_shortcut_ratio = 3;
 /// where no edge inside connects two parts of the spanning tree, the edges through the air
 /// are ranked by their length with the stretch outside counted this many times: the way along
 /// a noisy limb whose chain has a gap (a tenth of it outside) goes before the shorter way

@@ -21,6 +21,7 @@
 #include <CGAL/assertions.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <functional>
 #include <limits>
@@ -83,19 +84,45 @@ inline std::vector<std::size_t> shortest_path(const Skeleton_graph& g, std::size
   return path;
 }
 
-/// true when the closed polygon through `cycle` goes round a hole of the shape: at least half
-/// of the segments of the fan from its centroid to its corners leave the shape. Two strands
-/// side by side in one tube, or a ring of vertices across a plate, span a disk that lies
-/// inside (but for a few segments where noise makes the inside test fail).
+/// true when the closed polygon through `cycle` goes round a hole of the shape. At least half
+/// of the segments of the fan from its centroid to its corners must leave the shape: a ring of
+/// vertices across a plate, or two strands side by side in a straight tube, span a disk that
+/// lies inside (but for a few segments where noise makes the inside test fail). And fewer than
+/// half of the corners may have a twin: the nearest corner to which the way along the cycle
+/// is at least `cycle_shortcut_ratio` times the distance, when the segment to it lies inside.
+/// Two strands side by side in a bent tube pass the fan test, since their centroid lies outside
+/// the bend, but each corner has its twin on the other strand; round a hole, such a corner lies
+/// across the hole (and on a round cycle there is none).
 inline bool cycle_goes_round_a_hole(const std::vector<Vec3>& cycle, const Segment_test& segment_inside)
 {
+  const std::size_t m = cycle.size();
   Vec3 centre = Vec3::Zero();
   for(const Vec3& p : cycle) centre += p;
-  centre /= double(cycle.size());
+  centre /= double(m);
   std::size_t leaving = 0;
   for(const Vec3& p : cycle)
     if(!segment_inside(centre, p)) ++leaving;
-  return 2 * leaving >= cycle.size();
+  if(2 * leaving < m) return false;
+
+  std::vector<double> arc(m + 1, 0.);
+  for(std::size_t i = 0; i < m; ++i) arc[i + 1] = arc[i] + (cycle[(i + 1) % m] - cycle[i]).norm();
+  const double length = arc[m];
+  std::size_t twins = 0;
+  for(std::size_t i = 0; i < m; ++i)
+  {
+    std::size_t nearest = m;
+    double nearest_distance = std::numeric_limits<double>::infinity();
+    for(std::size_t j = 0; j < m; ++j)
+    {
+      const std::size_t steps = (std::min)((i + m - j) % m, (j + m - i) % m);
+      const double along = (std::min)(std::abs(arc[i] - arc[j]), length - std::abs(arc[i] - arc[j]));
+      const double d = (cycle[i] - cycle[j]).norm();
+      if(steps < 2 || along < cycle_shortcut_ratio * d) continue;
+      if(d < nearest_distance) { nearest_distance = d; nearest = j; }
+    }
+    if(nearest < m && segment_inside(cycle[i], cycle[nearest])) ++twins;
+  }
+  return 2 * twins < m;
 }
 
 /// two vertices whose input points touch on the k-NN graph, and the centre of the contact.
@@ -174,8 +201,9 @@ inline std::vector<double> local_mean_edge_lengths(const Skeleton_graph& g, cons
 /// hole (`cycle_goes_round_a_hole()`). With `expected_genus` = -1 every such candidate is
 /// joined, shortest first, each endpoint at most once; with g >= 0 at most g of them, and
 /// when g = 1 and none was joined, the closest endpoint pair whose segment is inside.
-/// Two endpoints of `touching` (their input points touch on the surface, as the two sides of
-/// a break in a tube do) are candidates too, at any distance, and need a graph distance of
+/// Two vertices of `touching`, one of them an endpoint (their input points touch on the
+/// surface, as the two sides of a break in a tube do, or a loose end and the chain it broke
+/// from) are candidates too, at any distance, and need a graph distance of
 /// only `loop_touching_graph_distance_ratio` |ab|; where their segment leaves the shape (a
 /// bent tube), they are joined through a new vertex at the centre of their contact.
 inline std::size_t close_loops(Skeleton_graph& g, std::size_t k, double loop_factor, int expected_genus,
@@ -220,7 +248,7 @@ inline std::size_t close_loops(Skeleton_graph& g, std::size_t k, double loop_fac
     }
   for(const Touching_vertices& t : touching)
   {
-    if(t.a == t.b || !is_endpoint[t.a] || !is_endpoint[t.b]) continue;
+    if(t.a == t.b || (!is_endpoint[t.a] && !is_endpoint[t.b])) continue;
     Loop_candidate c{g.length(t.a, t.b), (std::min)(t.a, t.b), (std::max)(t.a, t.b)};
     c.ratio = loop_touching_graph_distance_ratio;
     c.through_contact = true;
