@@ -1115,8 +1115,24 @@ TEST_CASE("a loop is closed only round a hole of the shape", "[loops]")
   for(const Vec3& p : hairpin) centroid += p / double(hairpin.size());
   CHECK_FALSE(in_ring_tube(centroid, centroid));
   CHECK_FALSE(psi::cycle_goes_round_a_hole(hairpin, in_ring_tube));
+  // the same strands round a slot along the middle of the tube: a twin needs a segment inside
+  const psi::Segment_test in_slotted_tube = [&in_ring_tube](const Vec3& a, const Vec3& b) {
+    if(!in_ring_tube(a, b)) return false;
+    for(int i = 0; i <= 20; ++i)
+    {
+      const Vec3 p = a + (b - a) * (i / 20.0);
+      if(std::abs(std::hypot(p.x(), p.y()) - 3) < 0.05) return false;
+    }
+    return true;
+  };
+  CHECK(psi::cycle_goes_round_a_hole(hairpin, in_slotted_tube));
+  // fewer than three corners make no cycle
+  const psi::Segment_test nowhere_inside = [](const Vec3&, const Vec3&) { return false; };
+  CHECK_FALSE(psi::cycle_goes_round_a_hole({}, nowhere_inside));
+  CHECK_FALSE(psi::cycle_goes_round_a_hole({Vec3(0, 0, 0), Vec3(1, 0, 0)}, nowhere_inside));
   // the first ring as the axis of a thick tube round a small hole (tube radius 0.7, hole
-  // radius 0.3): chords across a quarter of it stay inside, yet no corner has a twin
+  // radius 0.3): no corner is 3 times farther along the ring than in a straight line, so none
+  // has a twin, though chords across a quarter of the ring stay inside
   const psi::Segment_test in_thick_ring = [](const Vec3& a, const Vec3& b) {
     for(int i = 0; i <= 20; ++i)
     {
@@ -1177,6 +1193,20 @@ TEST_CASE("loose ends whose points touch close a gap too wide for the distance r
   CHECK((tube.vertices[40].position - gap_middle).norm() < 1e-12);
   CHECK(cycle_rank(tube) == 1);
   check_simple_and_connected(tube);
+}
+
+TEST_CASE("loop forming does not join two separate components", "[loops]")
+{
+  // two chains along the x axis, 0.05 apart: close and inside, but no cycle to close
+  std::vector<Vec3> p;
+  std::vector<Edge> edges;
+  for(std::size_t i = 0; i < 10; ++i) p.push_back(Vec3(0.1 * double(i), 0, 0));
+  for(std::size_t i = 0; i < 10; ++i) p.push_back(Vec3(0.95 + 0.1 * double(i), 0, 0));
+  for(std::size_t i = 0; i + 1 < 20; ++i) if(i != 9) edges.emplace_back(i, i + 1);
+  Skeleton_graph g = make_graph(p, edges);
+  REQUIRE(number_of_components(g) == 2);
+  CHECK(psi::close_loops(g, 8, 2, -1, always_inside, {{9, 10, Vec3(0.925, 0, 0)}}) == 0);
+  CHECK(number_of_components(g) == 2);
 }
 
 TEST_CASE("genus 1: the closest endpoints are joined even beyond the local edge rule", "[loops]")

@@ -432,8 +432,9 @@ public:
   Parameters& surface_fallback(bool v) { m_surface_fallback = v; return *this; }
 
   /// the factor of the loop-forming distance.
-  /// Two endpoints are joined when closer than this factor times the local mean edge length, the
-  /// "twice the average edge length" of Section 6.4 of the paper.
+  /// An endpoint and another vertex are joined when closer than this factor times the local
+  /// mean edge length (the "twice the average edge length" of Section 6.4 of the paper) or
+  /// twice their radius, whichever is larger.
   /// %Default: 2. Range: positive.
   double loop_distance_factor() const { return m_loop_factor; }
   /// sets `loop_distance_factor()` and returns `*this`; throws `Invalid_parameter` outside the range

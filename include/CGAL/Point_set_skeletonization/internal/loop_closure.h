@@ -92,10 +92,12 @@ inline std::vector<std::size_t> shortest_path(const Skeleton_graph& g, std::size
 /// is at least `cycle_shortcut_ratio` times the distance, when the segment to it lies inside.
 /// Two strands side by side in a bent tube pass the fan test, since their centroid lies outside
 /// the bend, but each corner has its twin on the other strand; round a hole, such a corner lies
-/// across the hole (and on a round cycle there is none).
+/// across the hole (and on a round cycle there is none). Fewer than 3 corners (two vertices of
+/// separate components, whose path is empty) make no cycle.
 inline bool cycle_goes_round_a_hole(const std::vector<Vec3>& cycle, const Segment_test& segment_inside)
 {
   const std::size_t m = cycle.size();
+  if(m < 3) return false;
   Vec3 centre = Vec3::Zero();
   for(const Vec3& p : cycle) centre += p;
   centre /= double(m);
@@ -269,7 +271,6 @@ inline std::size_t close_loops(Skeleton_graph& g, std::size_t k, double loop_fac
     if(added >= limit) break;
     // each endpoint closes at most one loop (an inner vertex may take several)
     if((is_endpoint[c.a] && used[c.a]) || (is_endpoint[c.b] && used[c.b]) || g.has_edge(c.a, c.b)) continue;
-    if(g.degree(c.a) != 1 && g.degree(c.b) != 1) continue;
     // The distance is taken on the current graph, so that an earlier loop counts.
     if(!graph_distance_at_least(g, c.a, c.b, c.ratio * c.length)) continue;
     const Vec3 pa = g.vertices[c.a].position, pb = g.vertices[c.b].position;
