@@ -203,7 +203,7 @@ inline std::vector<double> local_mean_edge_lengths(const Skeleton_graph& g, cons
 /// hole (`cycle_goes_round_a_hole()`). With `expected_genus` = -1 every such candidate is
 /// joined, shortest first, each endpoint at most once; with g >= 0 at most g of them, and
 /// when g = 1 and none was joined, the closest endpoint pair whose segment is inside.
-/// Two vertices of `touching`, one of them an endpoint (their input points touch on the
+/// Two vertices of `touching`, at least one an endpoint (their input points touch on the
 /// surface, as the two sides of a break in a tube do, or a loose end and the chain it broke
 /// from) are candidates too, at any distance, and need a graph distance of
 /// only `loop_touching_graph_distance_ratio` |ab|; where their segment leaves the shape (a
