@@ -1207,6 +1207,11 @@ TEST_CASE("loop forming does not join two separate components", "[loops]")
   REQUIRE(number_of_components(g) == 2);
   CHECK(psi::close_loops(g, 8, 2, -1, always_inside, {{9, 10, Vec3(0.925, 0, 0)}}) == 0);
   CHECK(number_of_components(g) == 2);
+  // nor does the genus-1 rule: it closes its one loop with the closest endpoints of one chain,
+  // though 9 and 10 are the closest pair
+  CHECK(psi::close_loops(g, 8, 2, 1, always_inside) == 1);
+  CHECK(number_of_components(g) == 2);
+  CHECK_FALSE(g.has_edge(9, 10));
 }
 
 TEST_CASE("genus 1: the closest endpoints are joined even beyond the local edge rule", "[loops]")

@@ -202,7 +202,8 @@ inline std::vector<double> local_mean_edge_lengths(const Skeleton_graph& g, cons
 /// `segment_inside(a, b)` holds (no bridge through the air), and the new cycle goes round a
 /// hole (`cycle_goes_round_a_hole()`). With `expected_genus` = -1 every such candidate is
 /// joined, shortest first, each endpoint at most once; with g >= 0 at most g of them, and
-/// when g = 1 and none was joined, the closest endpoint pair whose segment is inside.
+/// when g = 1 and none was joined, the closest endpoint pair of one component whose segment
+/// is inside.
 /// Two vertices of `touching`, at least one an endpoint (their input points touch on the
 /// surface, as the two sides of a break in a tube do, or a loose end and the chain it broke
 /// from) are candidates too, at any distance, and need a graph distance of
@@ -295,13 +296,15 @@ inline std::size_t close_loops(Skeleton_graph& g, std::size_t k, double loop_fac
     ++added;
   }
 
-  // The paper's genus-1 rule: the closest endpoints, whatever the local edge lengths.
+  // The paper's genus-1 rule: the closest endpoints, whatever the local edge lengths, of one
+  // component (two objects stay apart).
   if(expected_genus == 1 && added == 0)
   {
     std::sort(all_pairs.begin(), all_pairs.end());
     for(const Loop_candidate& c : all_pairs)
     {
       if(g.has_edge(c.a, c.b)) continue;
+      if(graph_distance(g, c.a, c.b, std::numeric_limits<double>::infinity()) == std::numeric_limits<double>::infinity()) continue;
       if(!segment_inside(g.vertices[c.a].position, g.vertices[c.b].position)) continue;
       g.add_edge(c.a, c.b);
       ++added;
