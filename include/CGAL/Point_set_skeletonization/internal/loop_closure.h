@@ -13,6 +13,7 @@
 // gap across each handle, whose two sides are endpoints about one edge apart. Closing
 // such pairs restores the cycles.
 
+#include <CGAL/Point_set_skeletonization/internal/Disjoint_sets.h>
 #include <CGAL/Point_set_skeletonization/internal/Neighbor_search.h>
 #include <CGAL/Point_set_skeletonization/internal/Skeleton_graph.h>
 #include <CGAL/Point_set_skeletonization/internal/pipeline_data.h>
@@ -300,11 +301,14 @@ inline std::size_t close_loops(Skeleton_graph& g, std::size_t k, double loop_fac
   // component (two objects stay apart).
   if(expected_genus == 1 && added == 0)
   {
+    Disjoint_sets components(g.size());
+    for(std::size_t v : g.live_vertices())
+      for(std::size_t w : g.adjacency[v]) components.unite(v, w);
     std::sort(all_pairs.begin(), all_pairs.end());
     for(const Loop_candidate& c : all_pairs)
     {
       if(g.has_edge(c.a, c.b)) continue;
-      if(graph_distance(g, c.a, c.b, std::numeric_limits<double>::infinity()) == std::numeric_limits<double>::infinity()) continue;
+      if(components.find(c.a) != components.find(c.b)) continue;
       if(!segment_inside(g.vertices[c.a].position, g.vertices[c.b].position)) continue;
       g.add_edge(c.a, c.b);
       ++added;
