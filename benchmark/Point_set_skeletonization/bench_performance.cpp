@@ -406,6 +406,8 @@ struct Run
   std::vector<std::pair<std::string, double> > stages;
   double wall = -1, cpu = -1;
   std::size_t feature_points = 0, centroids = 0, skeletal_points = 0, vertices = 0, edges = 0, cg_iterations = 0;
+  std::size_t outliers = 0;
+  bool points_smoothed = false;
   long peak_kb = 0, base_kb = 0;
   std::vector<std::array<double, 3> > positions;
 
@@ -460,6 +462,8 @@ Run parse_child_output(const std::string& text)
     else if(key == "vertices") ls >> r.vertices;
     else if(key == "edges") ls >> r.edges;
     else if(key == "cg_iterations") ls >> r.cg_iterations;
+    else if(key == "outliers") ls >> r.outliers;
+    else if(key == "points_smoothed") ls >> r.points_smoothed;
     else if(key == "peak_kb") ls >> r.peak_kb;
     else if(key == "base_kb") ls >> r.base_kb;
     else if(key == "vertex")
@@ -530,6 +534,8 @@ struct Options
   unsigned repeat = 1, seed = 7, timeout = 900;
   std::size_t orientation_step = 1;  // Parameters::orientation_step()
   double noise = 0;                  // Gaussian noise added to the samples, relative to the box diagonal
+  std::vector<std::size_t> noisy_sizes;  // sizes with an extra run on noisy samples
+  double noisy_level = 0.01;             // the noise of those runs, relative to the box diagonal
   bool parallel = true, mcf = true;
   std::string command;
   double cores_before = 0, cores_after = 0;  // available_cores() at the start and at the end
@@ -552,6 +558,9 @@ void usage(const char* self)
     "  --no-mcf            do not run Mean_curvature_flow_skeletonization\n"
     "  --orientation-step S  Parameters::orientation_step() of our runs (default 1)\n"
     "  --noise F           Gaussian noise of F x the box diagonal added to the samples (default 0)\n"
+    "  --noisy-sizes 80k   at these sizes, one more run (parallel when available) on samples with\n"
+    "                      Gaussian noise of --noisy-level x the box diagonal (default: none)\n"
+    "  --noisy-level F     the noise of those runs (default 0.01)\n"
     "  --markdown FILE     write the report as Markdown\n"
     "  --plot FILE.svg     write a log-log plot of time against points\n";
 }
@@ -691,6 +700,35 @@ void write_stage_table(std::ostream& out, const Options& options, const Results&
   out << "\n";
 }
 
+// the runs on noisy samples beside the clean run of the same size and tag
+void write_noisy_table(std::ostream& out, const Options& options, const Results& results)
+{
+  if(options.noisy_sizes.empty()) return;
+  const std::string tag = options.parallel ? "par" : "seq";
+  out << "## Noisy input\n\n"
+      << "The same samples with Gaussian noise of " << fixed(options.noisy_level, 4) << " x the box diagonal (" << tag
+      << " tag). The `input` stage measures the noise and, when it calls for it, smooths the internal copy of the "
+      << "points (CGAL's `jet_smooth_point_set()`): that is the cost in the `input` columns. The clean run is the "
+      << tag << " run of the same size above.\n\n"
+      << "| model | points | clean wall | noisy wall | noisy / clean | clean `input` | noisy `input` | smoothed | outliers | skeleton vertices clean / noisy |\n"
+      << "|---|---:|---:|---:|---:|---:|---:|---|---:|---:|\n";
+  for(const std::string& model : options.models)
+    for(std::size_t n : options.noisy_sizes)
+    {
+      const Run* noisy = results.find(model, n, tag + " noisy");
+      if(noisy == nullptr) continue;
+      const Run* clean = results.find(model, n, tag);
+      const bool cok = clean && clean->ok;
+      out << "| " << model << " | " << size_label(n) << " | " << status_cell(clean) << " | " << status_cell(noisy) << " | ";
+      if(!noisy->ok) { out << " | | | | | |\n"; continue; }
+      out << (cok ? fixed(noisy->wall / clean->wall, 2) + "x" : "-") << " | "
+          << (cok ? seconds(clean->stage("input")) : "-") << " | " << seconds(noisy->stage("input")) << " | "
+          << (noisy->points_smoothed ? "yes" : "no") << " | " << noisy->outliers << " | "
+          << (cok ? std::to_string(clean->vertices) : "-") << " / " << noisy->vertices << " |\n";
+    }
+  out << "\n";
+}
+
 void write_mcf_table(std::ostream& out, const Options& options, const Results& results)
 {
   bool any_mcf = false;
@@ -811,6 +849,7 @@ void write_markdown(std::ostream& out, const Options& options, const Results& re
   write_report_header(out, options);
   write_summary(out, options, results);
   write_stage_table(out, options, results, stages);
+  write_noisy_table(out, options, results);
   write_mcf_table(out, options, results);
   write_scaling(out, options, results, stages);
   write_targets(out, options, results);
@@ -1102,6 +1141,21 @@ void print_run(const Run& r)
 } // namespace
 
 // Reads the command line into `options`; returns -1 to go on, or the exit status.
+// a comma-separated list of sizes (10k, 1M, 2500), sorted and without repeats, into `out`
+bool parse_sizes(const std::string& list, std::vector<std::size_t>& out)
+{
+  out.clear();
+  for(const std::string& s : split(list, ','))
+  {
+    std::size_t n = 0;
+    if(!parse_size(s, n)) { std::cerr << "bad size: " << s << "\n"; return false; }
+    out.push_back(n);
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return true;
+}
+
 int parse_options(int argc, char** argv, Options& options)
 {
   options.data_dir = std::string(PSS_SOURCE_DIR) + "/test/Point_set_skeletonization/data";
@@ -1120,18 +1174,9 @@ int parse_options(int argc, char** argv, Options& options)
     };
     if(a == "--help" || a == "-h") { usage(argv[0]); return EXIT_SUCCESS; }
     else if(a == "--quick") options.sizes = {10000, 20000};
-    else if(a == "--sizes")
-    {
-      options.sizes.clear();
-      for(const std::string& s : split(value(), ','))
-      {
-        std::size_t n = 0;
-        if(!parse_size(s, n)) { std::cerr << "bad size: " << s << "\n"; return EXIT_FAILURE; }
-        options.sizes.push_back(n);
-      }
-      std::sort(options.sizes.begin(), options.sizes.end());
-      options.sizes.erase(std::unique(options.sizes.begin(), options.sizes.end()), options.sizes.end());
-    }
+    else if(a == "--sizes") { if(!parse_sizes(value(), options.sizes)) return EXIT_FAILURE; }
+    else if(a == "--noisy-sizes") { if(!parse_sizes(value(), options.noisy_sizes)) return EXIT_FAILURE; }
+    else if(a == "--noisy-level") options.noisy_level = (std::max)(0., std::atof(value().c_str()));
     else if(a == "--models") options.models = split(value(), ',');
     else if(a == "--markdown") options.markdown = value();
     else if(a == "--plot") options.plot = value();
@@ -1180,17 +1225,19 @@ bool read_models(const Options& options, std::vector<std::string>& names, std::v
 }
 
 // the fastest of `options.repeat` runs of one configuration (the first failure ends them)
+// (`noisy`: on samples with `Options::noisy_level` noise, stored as "<method> noisy").
 Run best_run(const std::string& self, const Options& options, const std::string& name, const std::string& path,
-             std::size_t n, const std::string& method)
+             std::size_t n, const std::string& method, bool noisy = false)
 {
+  const double noise = noisy ? options.noisy_level : options.noise;
   Run best;
   for(unsigned k = 0; k < options.repeat; ++k)
   {
-    Run r = spawn(self, path, n, method, options.seed, options.timeout, options.orientation_step, options.noise);
+    Run r = spawn(self, path, n, method, options.seed, options.timeout, options.orientation_step, noise);
     if(k == 0 || (r.ok && (!best.ok || r.wall < best.wall))) best = r;
     if(!r.ok) break;
   }
-  best.model = name; best.points = n; best.method = method;
+  best.model = name; best.points = n; best.method = noisy ? method + " noisy" : method;
   return best;
 }
 
@@ -1230,6 +1277,12 @@ bool run_model(const std::string& self, const Options& options, const std::strin
       std::cout << "      sequential and parallel skeletons: " << (same ? "identical" : "DIFFERENT") << " ("
                 << s->vertices << " / " << p->vertices << " vertices)" << std::endl;
     }
+  }
+  for(std::size_t n : options.noisy_sizes)
+  {
+    results.runs.push_back(best_run(self, options, name, path, n, methods.back(), true));
+    print_run(results.runs.back());
+    write_reports(options, results, mesh_vertices);
   }
   if(options.mcf && path != synthetic_tree)
   {
