@@ -1,8 +1,8 @@
 // Quality benchmark: runs the skeletonizer over the ground-truth suite (every shape under every
 // perturbation) and over every model of a data folder (meshes sampled at 20 000 points, point
 // sets as they are); on the meshes it also runs CGAL's Mean_curvature_flow_skeletonization and
-// measures both skeletons' centredness on the same points. Writes a Markdown table (RESULTS.md)
-// and one SVG per case into the output folder.
+// measures both skeletons' centredness on the same points; then every mesh again, given as its
+// own vertices. Writes a Markdown table (RESULTS.md) and one SVG per case into the output folder.
 //
 // usage: bench_quality [data_folder [output_folder]] [--no-shapes] [--no-models] [--points N]
 //                      [--method level-sets|feature-points] [--outlier-ratio R] [--no-smoothing] [--shape NAME]
@@ -426,6 +426,34 @@ void run_models(std::ostream& md, const Options& options)
     const std::string ext = file.extension().string();
     if(ext != ".off" && ext != ".obj" && ext != ".ply" && ext != ".xyz" && ext != ".pwn" && ext != ".stl") continue;
     run_model(md, options, file);
+  }
+
+  md << "\n## Mesh vertices as points\n\n"
+        "The same meshes, each given as its own vertices: sparse and, on most models, far from uniform "
+        "(fine where the mesh is curved, coarse elsewhere). Topology and genus as above; centredness on the vertices.\n\n";
+  print_row(md, {"model", "kind (genus)", "points", "ours: time (s)", "V/E", "C/E/J/L", "centredness"});
+  print_row(md, {"---", "---", "---:", "---:", "---:", "---", "---:"});
+  for(const fs::path& file : files)
+  {
+    Model model;
+    const std::string ext = file.extension().string();
+    if(ext != ".off" && ext != ".obj" && ext != ".ply" && ext != ".stl") continue;
+    if(!read_model(file, options.number_of_points, model) || !model.is_mesh) continue;
+    Points vertices;
+    for(auto v : model.mesh.vertices()) vertices.push_back(model.mesh.point(v));
+    const std::string name = file.filename().string();
+    const Our_run ours = run_ours(vertices);
+    std::vector<std::string> row = {name, model.kind, std::to_string(vertices.size()), fixed(ours.seconds, 2)};
+    double c = -1;
+    if(ours.ok)
+    {
+      c = PSS::centredness(vertices, CGAL::Identity_property_map<Point>(), ours.skeleton);
+      write_svg(fs::path(options.output_folder) / (file_stem(name) + "_vertices_ours.svg"), vertices, ours.skeleton,
+                name + " vertices (ours): " + raw_topology(ours.skeleton) + ", centredness " + fixed(c, 3));
+    }
+    push_skeleton_columns(row, ours.ok, ours.error, ours.skeleton, model.genus, c);
+    print_row(md, row);
+    std::cerr << name << " vertices: " << (ours.ok ? raw_topology(ours.skeleton) : ours.error) << "; " << describe(ours.statistics) << std::endl;
   }
 }
 
