@@ -1,6 +1,7 @@
 # Installs the package's development files into a fresh prefix, then configures, builds and
 # runs the consumer project against it with find_package(Point_set_skeletonization CONFIG).
-# Also checks that package_info gives the same version as the CMake project (version.h).
+# Also checks that package_info gives the same version as the CMake project (version.h), and
+# that the traces of CGAL_POINT_SET_SKELETONIZATION_VERBOSE compile and write.
 # Usage: cmake -DBUILD_DIR=... -DWORK_DIR=... -DSOURCE_DIR=... -DVERSION=... -DSAMPLE=...
 #              -DCXX=... -DCGAL_DIR=... -P install_and_consume.cmake
 file(READ "${SOURCE_DIR}/package_info/Point_set_skeletonization/version" info_version)
@@ -31,3 +32,9 @@ run("configure" "${CMAKE_COMMAND}" -S "${SOURCE_DIR}/test/Point_set_skeletonizat
     -DCGAL_DIR=${CGAL_DIR} -DEXPECTED_PREFIX=${prefix})
 run("build" "${CMAKE_COMMAND}" --build "${WORK_DIR}/build")
 run("run" "${WORK_DIR}/build/consumer" "${SAMPLE}")
+# the consumer is built with CGAL_POINT_SET_SKELETONIZATION_VERBOSE: the traces compile and
+# report, among others, what loop forming made of its candidates
+execute_process(COMMAND "${WORK_DIR}/build/consumer" "${SAMPLE}" OUTPUT_QUIET ERROR_VARIABLE trace)
+if(NOT trace MATCHES "\\[pss\\] loop forming: ")
+  message(FATAL_ERROR "no loop forming trace from the consumer built with CGAL_POINT_SET_SKELETONIZATION_VERBOSE:\n${trace}")
+endif()

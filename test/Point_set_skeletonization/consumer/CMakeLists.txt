@@ -13,4 +13,4 @@ endif()
 add_executable(consumer consumer.cpp)
 target_link_libraries(consumer PRIVATE Point_set_skeletonization::Point_set_skeletonization)
 target_compile_definitions(consumer PRIVATE
-  CMAKE_PACKAGE_VERSION="${Point_set_skeletonization_VERSION}")
+  CMAKE_PACKAGE_VERSION="${Point_set_skeletonization_VERSION}" CGAL_POINT_SET_SKELETONIZATION_VERBOSE)

@@ -18,6 +18,7 @@
 #define CGAL_POINT_SET_SKELETONIZATION_INTERNAL_LEVEL_SET_SKELETON_H
 
 #include <CGAL/Point_set_skeletonization/Parameters.h>
+#include <CGAL/Point_set_skeletonization/internal/Debug.h>
 #include <CGAL/Point_set_skeletonization/internal/Disjoint_sets.h>
 #include <CGAL/Point_set_skeletonization/internal/Neighbor_search.h>
 #include <CGAL/Point_set_skeletonization/internal/Skeleton_graph.h>
@@ -497,6 +498,8 @@ inline std::vector<std::size_t> remove_spurs(std::vector<std::vector<std::size_t
       if(adjacent[current].size() < 3) continue;   // a whole path, not a spur
       length += (position[current] - position[previous]).norm();
       if(length >= factor * radius[current]) continue;
+      CGAL_PSS_TRACE("level sets: spur of " << chain.size() << " nodes from (" << position[tip].transpose() << ") removed: "
+                     << length << " long, radius of its junction " << radius[current]);
       erase(previous, current);
       for(std::size_t c = 0; c + 1 < chain.size(); ++c) erase(chain[c], chain[c + 1]);
       for(std::size_t c : chain) absorber[c] = current;
@@ -769,8 +772,15 @@ inline Skeleton_graph level_set_skeleton(const std::vector<Vec3>& positions, con
     const double link_length = (node_position[k.a] - node_position[k.b]).norm();
     const double limit = settings.min_cycle_length * (std::max)(node_radius[k.a], node_radius[k.b]);
     const Cycle_extent c = cycle_extent(tree, node_level, k.a, k.b);
-    if(c.length + link_length <= limit || c.span < (std::max)(2 * width, settings.min_cycle_span * extent))
-    { ++stats.cycles_removed; continue; }
+    const double min_span = (std::max)(2 * width, settings.min_cycle_span * extent);
+    if(c.length + link_length <= limit || c.span < min_span)
+    {
+      CGAL_PSS_TRACE("level sets: cycle through (" << node_position[k.a].transpose() << ") and (" << node_position[k.b].transpose()
+                     << ") removed: link strength " << k.strength << ", length " << c.length + link_length << " (at least " << limit
+                     << "), span " << c.span << " (at least " << min_span << ")");
+      ++stats.cycles_removed;
+      continue;
+    }
     ++stats.cycles_kept;
     tree[k.a].emplace_back(k.b, link_length);
     tree[k.b].emplace_back(k.a, link_length);

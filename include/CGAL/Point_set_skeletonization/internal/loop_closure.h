@@ -13,6 +13,7 @@
 // gap across each handle, whose two sides are endpoints about one edge apart. Closing
 // such pairs restores the cycles.
 
+#include <CGAL/Point_set_skeletonization/internal/Debug.h>
 #include <CGAL/Point_set_skeletonization/internal/Disjoint_sets.h>
 #include <CGAL/Point_set_skeletonization/internal/Neighbor_search.h>
 #include <CGAL/Point_set_skeletonization/internal/Skeleton_graph.h>
@@ -268,20 +269,27 @@ inline std::size_t close_loops(Skeleton_graph& g, std::size_t k, double loop_fac
                                                : std::size_t(expected_genus);
   std::vector<char> used(g.size(), 0);
   std::size_t added = 0;
+  // with CGAL_POINT_SET_SKELETONIZATION_VERBOSE, what became of each candidate, and why
+#define CGAL_PSS_TRACE_LOOP(what) CGAL_PSS_TRACE("loop forming: (" << g.vertices[c.a].position.transpose() << ") to (" \
+    << g.vertices[c.b].position.transpose() << "), " << c.length << " apart" << (c.through_contact ? ", touching" : "") << ": " << what)
   for(const Loop_candidate& c : candidates)
   {
     if(added >= limit) break;
     // each endpoint closes at most one loop (an inner vertex may take several)
     if((is_endpoint[c.a] && used[c.a]) || (is_endpoint[c.b] && used[c.b]) || g.has_edge(c.a, c.b)) continue;
     // The distance is taken on the current graph, so that an earlier loop counts.
-    if(!graph_distance_at_least(g, c.a, c.b, c.ratio * c.length)) continue;
+    if(!graph_distance_at_least(g, c.a, c.b, c.ratio * c.length))
+    { CGAL_PSS_TRACE_LOOP("the way round is too short"); continue; }
     const Vec3 pa = g.vertices[c.a].position, pb = g.vertices[c.b].position;
     const bool direct = segment_inside(pa, pb);
-    if(!direct && !(c.through_contact && segment_inside(pa, c.contact) && segment_inside(c.contact, pb))) continue;
+    if(!direct && !(c.through_contact && segment_inside(pa, c.contact) && segment_inside(c.contact, pb)))
+    { CGAL_PSS_TRACE_LOOP("the segment leaves the shape"); continue; }
     std::vector<Vec3> cycle;
     for(std::size_t v : shortest_path(g, c.a, c.b)) cycle.push_back(g.vertices[v].position);
     if(!direct) cycle.push_back(c.contact);
-    if(!cycle_goes_round_a_hole(cycle, segment_inside)) continue;
+    if(!cycle_goes_round_a_hole(cycle, segment_inside))
+    { CGAL_PSS_TRACE_LOOP("the cycle goes round no hole"); continue; }
+    CGAL_PSS_TRACE_LOOP("joined");
     if(direct) g.add_edge(c.a, c.b);
     else
     {
@@ -296,6 +304,7 @@ inline std::size_t close_loops(Skeleton_graph& g, std::size_t k, double loop_fac
     used[c.a] = used[c.b] = 1;
     ++added;
   }
+#undef CGAL_PSS_TRACE_LOOP
 
   // The paper's genus-1 rule: the closest endpoints, whatever the local edge lengths, of one
   // component (two objects stay apart).
