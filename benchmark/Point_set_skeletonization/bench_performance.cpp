@@ -558,8 +558,8 @@ void usage(const char* self)
     "  --no-mcf            do not run Mean_curvature_flow_skeletonization\n"
     "  --orientation-step S  Parameters::orientation_step() of our runs (default 1)\n"
     "  --noise F           Gaussian noise of F x the box diagonal added to the samples (default 0)\n"
-    "  --noisy-sizes 80k   at these sizes, one more run (parallel when available) on samples with\n"
-    "                      Gaussian noise of --noisy-level x the box diagonal (default: none)\n"
+    "  --noisy-sizes 80k   at these sizes, one more run (parallel unless --no-parallel) on samples with\n"
+    "                      Gaussian noise of --noisy-level x the box diagonal instead of --noise (default: none)\n"
     "  --noisy-level F     the noise of those runs (default 0.01)\n"
     "  --markdown FILE     write the report as Markdown\n"
     "  --plot FILE.svg     write a log-log plot of time against points\n";
@@ -1138,9 +1138,6 @@ void print_run(const Run& r)
   std::cout << std::endl;
 }
 
-} // namespace
-
-// Reads the command line into `options`; returns -1 to go on, or the exit status.
 // a comma-separated list of sizes (10k, 1M, 2500), sorted and without repeats, into `out`
 bool parse_sizes(const std::string& list, std::vector<std::size_t>& out)
 {
@@ -1156,6 +1153,9 @@ bool parse_sizes(const std::string& list, std::vector<std::size_t>& out)
   return true;
 }
 
+} // namespace
+
+// Reads the command line into `options`; returns -1 to go on, or the exit status.
 int parse_options(int argc, char** argv, Options& options)
 {
   options.data_dir = std::string(PSS_SOURCE_DIR) + "/test/Point_set_skeletonization/data";
@@ -1176,7 +1176,11 @@ int parse_options(int argc, char** argv, Options& options)
     else if(a == "--quick") options.sizes = {10000, 20000};
     else if(a == "--sizes") { if(!parse_sizes(value(), options.sizes)) return EXIT_FAILURE; }
     else if(a == "--noisy-sizes") { if(!parse_sizes(value(), options.noisy_sizes)) return EXIT_FAILURE; }
-    else if(a == "--noisy-level") options.noisy_level = (std::max)(0., std::atof(value().c_str()));
+    else if(a == "--noisy-level")
+    {
+      options.noisy_level = std::atof(value().c_str());
+      if(!(options.noisy_level > 0)) { std::cerr << "--noisy-level: a positive fraction of the box diagonal\n"; return EXIT_FAILURE; }
+    }
     else if(a == "--models") options.models = split(value(), ',');
     else if(a == "--markdown") options.markdown = value();
     else if(a == "--plot") options.plot = value();
@@ -1280,7 +1284,13 @@ bool run_model(const std::string& self, const Options& options, const std::strin
   }
   for(std::size_t n : options.noisy_sizes)
   {
-    results.runs.push_back(best_run(self, options, name, path, n, methods.back(), true));
+    if(stopped.count(methods.back()))
+    {
+      Run r;
+      r.model = name; r.points = n; r.method = methods.back() + " noisy"; r.error = "skipped (a smaller size timed out)";
+      results.runs.push_back(r);
+    }
+    else results.runs.push_back(best_run(self, options, name, path, n, methods.back(), true));
     print_run(results.runs.back());
     write_reports(options, results, mesh_vertices);
   }

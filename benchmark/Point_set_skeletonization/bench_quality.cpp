@@ -364,11 +364,9 @@ Mcf_run run_mcf(const Mesh& mesh)
 }
 
 // one model: a row of the table, the SVGs and a line on std::cerr
-void run_model(std::ostream& md, const Options& options, const fs::path& file)
+void run_model(std::ostream& md, const Options& options, const fs::path& file, const Model& model)
 {
   const std::string name = file.filename().string();
-  Model model;
-  if(!read_model(file, options.number_of_points, model)) return;
   const Points& points = model.points;
 
   const Our_run ours = run_ours(points);
@@ -421,11 +419,15 @@ void run_models(std::ostream& md, const Options& options)
   print_row(md, {"model", "kind (genus)", "points", "ours: time (s)", "V/E", "C/E/J/L", "centredness",
                  "MCF: time (s)", "V/E", "C/E/J/L", "centredness"});
   print_row(md, {"---", "---", "---:", "---:", "---:", "---", "---:", "---:", "---:", "---", "---:"});
+  std::vector<std::pair<fs::path, Model> > meshes;   // for the table of their vertices
   for(const fs::path& file : files)
   {
     const std::string ext = file.extension().string();
     if(ext != ".off" && ext != ".obj" && ext != ".ply" && ext != ".xyz" && ext != ".pwn" && ext != ".stl") continue;
-    run_model(md, options, file);
+    Model model;
+    if(!read_model(file, options.number_of_points, model)) continue;
+    run_model(md, options, file, model);
+    if(model.is_mesh) meshes.emplace_back(file, std::move(model));
   }
 
   md << "\n## Mesh vertices as points\n\n"
@@ -433,12 +435,8 @@ void run_models(std::ostream& md, const Options& options)
         "(fine where the mesh is curved, coarse elsewhere). Topology and genus as above; centredness on the vertices.\n\n";
   print_row(md, {"model", "kind (genus)", "points", "ours: time (s)", "V/E", "C/E/J/L", "centredness"});
   print_row(md, {"---", "---", "---:", "---:", "---:", "---", "---:"});
-  for(const fs::path& file : files)
+  for(const auto& [file, model] : meshes)
   {
-    Model model;
-    const std::string ext = file.extension().string();
-    if(ext != ".off" && ext != ".obj" && ext != ".ply" && ext != ".stl") continue;
-    if(!read_model(file, options.number_of_points, model) || !model.is_mesh) continue;
     Points vertices;
     for(auto v : model.mesh.vertices()) vertices.push_back(model.mesh.point(v));
     const std::string name = file.filename().string();
@@ -467,8 +465,8 @@ int main(int argc, char** argv)
   std::ostringstream md;
   md << "# Quality results\n\n";
   md << "Produced by `benchmark/Point_set_skeletonization/bench_quality.cpp`. Reproduce from the repository root with\n\n";
-  md << "```\ncmake -S . -B build-quality -DCMAKE_BUILD_TYPE=Release && cmake --build build-quality --target bench_quality\n";
-  md << "build-quality/benchmark/Point_set_skeletonization/bench_quality DATA quality_results\n```\n\n"
+  md << "```\ncmake -S . -B build-bench -DCMAKE_BUILD_TYPE=Release && cmake --build build-bench --target bench_quality\n";
+  md << "build-bench/benchmark/Point_set_skeletonization/bench_quality DATA quality_results\n```\n\n"
         "where DATA is a folder of models of CGAL's data set (without it, the models bundled with the tests).\n\n";
   md << "Default `Parameters`, `Parallel_if_available_tag`; times are wall-clock seconds of the whole run "
         "(input checks to correspondence) on a shared 2-core machine, so they are indicative only. "

@@ -18,6 +18,7 @@ function(run what)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "${what} failed (${rc})")
   endif()
+  set(run_error "${err}" PARENT_SCOPE)
 endfunction()
 run("install" "${CMAKE_COMMAND}" --install "${BUILD_DIR}" --prefix "${prefix}" --component Development)
 foreach(file include/CGAL/extract_hybrid_feature_point_skeleton.h include/CGAL/Point_set_skeletonization/version.h
@@ -34,7 +35,6 @@ run("build" "${CMAKE_COMMAND}" --build "${WORK_DIR}/build")
 run("run" "${WORK_DIR}/build/consumer" "${SAMPLE}")
 # the consumer is built with CGAL_POINT_SET_SKELETONIZATION_VERBOSE: the traces compile and
 # report, among others, what loop forming made of its candidates
-execute_process(COMMAND "${WORK_DIR}/build/consumer" "${SAMPLE}" OUTPUT_QUIET ERROR_VARIABLE trace)
-if(NOT trace MATCHES "\\[pss\\] loop forming: ")
-  message(FATAL_ERROR "no loop forming trace from the consumer built with CGAL_POINT_SET_SKELETONIZATION_VERBOSE:\n${trace}")
+if(NOT run_error MATCHES "\\[pss\\] loop forming: ")
+  message(FATAL_ERROR "no loop forming trace from the consumer built with CGAL_POINT_SET_SKELETONIZATION_VERBOSE")
 endif()

@@ -499,7 +499,7 @@ inline std::vector<std::size_t> remove_spurs(std::vector<std::vector<std::size_t
       length += (position[current] - position[previous]).norm();
       if(length >= factor * radius[current]) continue;
       CGAL_PSS_TRACE("level sets: spur of " << chain.size() << " nodes from (" << position[tip].transpose() << ") removed: "
-                     << length << " long, radius of its junction " << radius[current]);
+                     << length << " long (at least " << factor * radius[current] << " to stay)");
       erase(previous, current);
       for(std::size_t c = 0; c + 1 < chain.size(); ++c) erase(chain[c], chain[c + 1]);
       for(std::size_t c : chain) absorber[c] = current;
@@ -768,7 +768,14 @@ inline Skeleton_graph level_set_skeleton(const std::vector<Vec3>& positions, con
     const Piece_link& k = links[l];
     if(chunk[k.a] || chunk[k.b]) continue;
     if(!settings.form_cycles || stats.cycles_kept >= settings.max_cycles || k.strength < settings.min_link_strength)
-    { ++stats.cycles_removed; continue; }
+    {
+      CGAL_PSS_TRACE("level sets: cycle through (" << node_position[k.a].transpose() << ") and (" << node_position[k.b].transpose()
+                     << ") removed: link strength " << k.strength << " (at least " << settings.min_link_strength << "), "
+                     << stats.cycles_kept << " cycles kept (at most " << settings.max_cycles << ")"
+                     << (settings.form_cycles ? "" : ", no cycles wanted"));
+      ++stats.cycles_removed;
+      continue;
+    }
     const double link_length = (node_position[k.a] - node_position[k.b]).norm();
     const double limit = settings.min_cycle_length * (std::max)(node_radius[k.a], node_radius[k.b]);
     const Cycle_extent c = cycle_extent(tree, node_level, k.a, k.b);

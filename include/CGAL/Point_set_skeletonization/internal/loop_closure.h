@@ -274,9 +274,10 @@ inline std::size_t close_loops(Skeleton_graph& g, std::size_t k, double loop_fac
     << g.vertices[c.b].position.transpose() << "), " << c.length << " apart" << (c.through_contact ? ", touching" : "") << ": " << what)
   for(const Loop_candidate& c : candidates)
   {
-    if(added >= limit) break;
+    if(added >= limit) { CGAL_PSS_TRACE("loop forming: the expected genus is reached"); break; }
     // each endpoint closes at most one loop (an inner vertex may take several)
-    if((is_endpoint[c.a] && used[c.a]) || (is_endpoint[c.b] && used[c.b]) || g.has_edge(c.a, c.b)) continue;
+    if((is_endpoint[c.a] && used[c.a]) || (is_endpoint[c.b] && used[c.b]) || g.has_edge(c.a, c.b))
+    { CGAL_PSS_TRACE_LOOP("already an edge, or an endpoint already joined"); continue; }
     // The distance is taken on the current graph, so that an earlier loop counts.
     if(!graph_distance_at_least(g, c.a, c.b, c.ratio * c.length))
     { CGAL_PSS_TRACE_LOOP("the way round is too short"); continue; }
@@ -304,7 +305,6 @@ inline std::size_t close_loops(Skeleton_graph& g, std::size_t k, double loop_fac
     used[c.a] = used[c.b] = 1;
     ++added;
   }
-#undef CGAL_PSS_TRACE_LOOP
 
   // The paper's genus-1 rule: the closest endpoints, whatever the local edge lengths, of one
   // component (two objects stay apart).
@@ -319,11 +319,13 @@ inline std::size_t close_loops(Skeleton_graph& g, std::size_t k, double loop_fac
       if(g.has_edge(c.a, c.b)) continue;
       if(components.find(c.a) != components.find(c.b)) continue;
       if(!segment_inside(g.vertices[c.a].position, g.vertices[c.b].position)) continue;
+      CGAL_PSS_TRACE_LOOP("joined (the closest endpoints of a shape of genus 1)");
       g.add_edge(c.a, c.b);
       ++added;
       break;
     }
   }
+#undef CGAL_PSS_TRACE_LOOP
   CGAL_postcondition(g.is_valid());
   return added;
 }
