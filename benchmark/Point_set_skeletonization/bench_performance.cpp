@@ -1245,7 +1245,15 @@ Run best_run(const std::string& self, const Options& options, const std::string&
   return best;
 }
 
-// Every size and tag of one model, then MCF; the reports are rewritten after each run.
+// a run left out because a smaller size of its method timed out
+Run skipped_run(const std::string& name, std::size_t n, const std::string& method)
+{
+  Run r;
+  r.model = name; r.points = n; r.method = method; r.error = "skipped (a smaller size timed out)";
+  return r;
+}
+
+// Every size and tag of one model, then the noisy runs and MCF; the reports are rewritten after each run.
 // Returns whether the sequential and parallel skeletons were identical at every size.
 bool run_model(const std::string& self, const Options& options, const std::string& name, const std::string& path,
                Results& results, const std::map<std::string, std::size_t>& mesh_vertices)
@@ -1259,10 +1267,7 @@ bool run_model(const std::string& self, const Options& options, const std::strin
     for(const std::string& method : methods)
     {
       Run r;
-      if(stopped.count(method))
-      {
-        r.model = name; r.points = n; r.method = method; r.error = "skipped (a smaller size timed out)";
-      }
+      if(stopped.count(method)) r = skipped_run(name, n, method);
       else
       {
         r = best_run(self, options, name, path, n, method);
@@ -1284,13 +1289,8 @@ bool run_model(const std::string& self, const Options& options, const std::strin
   }
   for(std::size_t n : options.noisy_sizes)
   {
-    if(stopped.count(methods.back()))
-    {
-      Run r;
-      r.model = name; r.points = n; r.method = methods.back() + " noisy"; r.error = "skipped (a smaller size timed out)";
-      results.runs.push_back(r);
-    }
-    else results.runs.push_back(best_run(self, options, name, path, n, methods.back(), true));
+    results.runs.push_back(stopped.count(methods.back()) ? skipped_run(name, n, methods.back() + " noisy")
+                                                         : best_run(self, options, name, path, n, methods.back(), true));
     print_run(results.runs.back());
     write_reports(options, results, mesh_vertices);
   }

@@ -363,22 +363,33 @@ Mcf_run run_mcf(const Mesh& mesh)
   return run;
 }
 
+// our skeleton of `points` (the model's samples, or with `label` " vertices" its mesh's vertices):
+// the first cells of its row, its SVG and a line on std::cerr
+std::vector<std::string> our_cells(const Options& options, const std::string& name, const std::string& label,
+                                   const Model& model, const Points& points)
+{
+  const Our_run ours = run_ours(points);
+  std::vector<std::string> row = {name, model.kind, std::to_string(points.size()), fixed(ours.seconds, 2)};
+  double c = -1;
+  if(ours.ok)
+  {
+    c = PSS::centredness(points, CGAL::Identity_property_map<Point>(), ours.skeleton);
+    const std::string suffix = label.empty() ? "_ours.svg" : "_vertices_ours.svg";
+    write_svg(fs::path(options.output_folder) / (file_stem(name) + suffix), points, ours.skeleton,
+              name + label + " (ours): " + raw_topology(ours.skeleton) + ", centredness " + fixed(c, 3));
+  }
+  push_skeleton_columns(row, ours.ok, ours.error, ours.skeleton, model.genus, c);
+  std::cerr << name << label << ": " << (ours.ok ? raw_topology(ours.skeleton) : ours.error) << "; "
+            << describe(ours.statistics) << std::endl;
+  return row;
+}
+
 // one model: a row of the table, the SVGs and a line on std::cerr
 void run_model(std::ostream& md, const Options& options, const fs::path& file, const Model& model)
 {
   const std::string name = file.filename().string();
   const Points& points = model.points;
-
-  const Our_run ours = run_ours(points);
-  std::vector<std::string> row = {name, model.kind, std::to_string(points.size()), fixed(ours.seconds, 2)};
-  double our_centredness = -1;
-  if(ours.ok)
-  {
-    our_centredness = PSS::centredness(points, CGAL::Identity_property_map<Point>(), ours.skeleton);
-    write_svg(fs::path(options.output_folder) / (file_stem(name) + "_ours.svg"), points, ours.skeleton,
-              name + " (ours): " + raw_topology(ours.skeleton) + ", centredness " + fixed(our_centredness, 3));
-  }
-  push_skeleton_columns(row, ours.ok, ours.error, ours.skeleton, model.genus, our_centredness);
+  std::vector<std::string> row = our_cells(options, name, "", model, points);
 
   if(model.is_mesh)
   {
@@ -396,7 +407,6 @@ void run_model(std::ostream& md, const Options& options, const fs::path& file, c
   else
     for(int k = 0; k < 4; ++k) row.push_back("-");
   print_row(md, row);
-  std::cerr << name << ": " << (ours.ok ? raw_topology(ours.skeleton) : ours.error) << "; " << describe(ours.statistics) << std::endl;
 }
 
 void run_models(std::ostream& md, const Options& options)
@@ -439,19 +449,7 @@ void run_models(std::ostream& md, const Options& options)
   {
     Points vertices;
     for(auto v : model.mesh.vertices()) vertices.push_back(model.mesh.point(v));
-    const std::string name = file.filename().string();
-    const Our_run ours = run_ours(vertices);
-    std::vector<std::string> row = {name, model.kind, std::to_string(vertices.size()), fixed(ours.seconds, 2)};
-    double c = -1;
-    if(ours.ok)
-    {
-      c = PSS::centredness(vertices, CGAL::Identity_property_map<Point>(), ours.skeleton);
-      write_svg(fs::path(options.output_folder) / (file_stem(name) + "_vertices_ours.svg"), vertices, ours.skeleton,
-                name + " vertices (ours): " + raw_topology(ours.skeleton) + ", centredness " + fixed(c, 3));
-    }
-    push_skeleton_columns(row, ours.ok, ours.error, ours.skeleton, model.genus, c);
-    print_row(md, row);
-    std::cerr << name << " vertices: " << (ours.ok ? raw_topology(ours.skeleton) : ours.error) << "; " << describe(ours.statistics) << std::endl;
+    print_row(md, our_cells(options, file.filename().string(), " vertices", model, vertices));
   }
 }
 
