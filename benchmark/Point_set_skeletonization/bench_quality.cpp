@@ -2,13 +2,16 @@
 // perturbation) and over every model of a data folder (meshes sampled at 20 000 points, point
 // sets as they are); on the meshes it also runs CGAL's Mean_curvature_flow_skeletonization and
 // measures both skeletons' centredness on the same points; then every mesh again, given as its
-// own vertices. Writes a Markdown table (RESULTS.md) and one SVG per case into the output folder.
+// own vertices, and sampled at 5 000 points. Writes a Markdown table (RESULTS.md) and one SVG per
+// case into the output folder.
 //
 // usage: bench_quality [data_folder [output_folder]] [--no-shapes] [--no-models] [--points N]
-//                      [--method level-sets|feature-points] [--outlier-ratio R] [--no-smoothing] [--shape NAME]
-//   --shape       only the ground-truth shapes whose name contains NAME
-//   data_folder   default: <source>/test/Point_set_skeletonization/data (the models bundled with the tests)
-//   output_folder default: quality_results
+//                      [--sparse-points N] [--method level-sets|feature-points] [--outlier-ratio R]
+//                      [--no-smoothing] [--shape NAME]
+//   --sparse-points  a second sampling of the meshes (default 5000 points; 0: none)
+//   --shape          only the ground-truth shapes whose name contains NAME
+//   data_folder      default: <source>/test/Point_set_skeletonization/data (the models bundled with the tests)
+//   output_folder    default: quality_results
 
 #include <CGAL/Hybrid_feature_point_skeletonization.h>
 #include <CGAL/Point_set_skeletonization/centredness.h>
@@ -172,6 +175,7 @@ struct Options
   std::string output_folder = "quality_results";
   bool shapes = true, models = true;
   std::size_t number_of_points = 20000;
+  std::size_t sparse_points = 5000;   // the meshes sampled a second time, more sparsely (0: not)
   std::string shape_filter;  // only the shapes whose name contains it
 };
 
@@ -185,6 +189,7 @@ Options parse_options(int argc, char** argv)
     if(a == "--no-shapes") options.shapes = false;
     else if(a == "--no-models") options.models = false;
     else if(a == "--points" && i + 1 < argc) options.number_of_points = std::size_t(std::atol(argv[++i]));
+    else if(a == "--sparse-points" && i + 1 < argc) options.sparse_points = std::size_t(std::atol(argv[++i]));
     else if(a == "--method" && i + 1 < argc)
     {
       const std::string m = argv[++i];
@@ -363,10 +368,11 @@ Mcf_run run_mcf(const Mesh& mesh)
   return run;
 }
 
-// our skeleton of `points` (the model's samples, or with `label` " vertices" its mesh's vertices):
-// the first cells of its row, its SVG and a line on std::cerr
+// our skeleton of `points` (the model's samples, or with a `label` such as " vertices" other
+// points of its mesh, whose SVG name gets `tag`): the first cells of its row, its SVG and a line
+// on std::cerr
 std::vector<std::string> our_cells(const Options& options, const std::string& name, const std::string& label,
-                                   const Model& model, const Points& points)
+                                   const std::string& tag, const Model& model, const Points& points)
 {
   const Our_run ours = run_ours(points);
   std::vector<std::string> row = {name, model.kind, std::to_string(points.size()), fixed(ours.seconds, 2)};
@@ -374,7 +380,7 @@ std::vector<std::string> our_cells(const Options& options, const std::string& na
   if(ours.ok)
   {
     c = PSS::centredness(points, CGAL::Identity_property_map<Point>(), ours.skeleton);
-    const std::string suffix = label.empty() ? "_ours.svg" : "_vertices_ours.svg";
+    const std::string suffix = (tag.empty() ? "" : "_" + tag) + "_ours.svg";
     write_svg(fs::path(options.output_folder) / (file_stem(name) + suffix), points, ours.skeleton,
               name + label + " (ours): " + raw_topology(ours.skeleton) + ", centredness " + fixed(c, 3));
   }
@@ -389,7 +395,7 @@ void run_model(std::ostream& md, const Options& options, const fs::path& file, c
 {
   const std::string name = file.filename().string();
   const Points& points = model.points;
-  std::vector<std::string> row = our_cells(options, name, "", model, points);
+  std::vector<std::string> row = our_cells(options, name, "", "", model, points);
 
   if(model.is_mesh)
   {
@@ -449,7 +455,20 @@ void run_models(std::ostream& md, const Options& options)
   {
     Points vertices;
     for(auto v : model.mesh.vertices()) vertices.push_back(model.mesh.point(v));
-    print_row(md, our_cells(options, file.filename().string(), " vertices", model, vertices));
+    print_row(md, our_cells(options, file.filename().string(), " vertices", "vertices", model, vertices));
+  }
+
+  if(options.sparse_points == 0) return;
+  md << "\n## Meshes sampled at " << options.sparse_points << " points\n\n"
+        "The same meshes sampled as above, with fewer points: thin tubes are a few spacings thick. "
+        "Topology and genus as above; centredness on these samples.\n\n";
+  print_row(md, {"model", "kind (genus)", "points", "ours: time (s)", "V/E", "C/E/J/L", "centredness"});
+  print_row(md, {"---", "---", "---:", "---:", "---:", "---", "---:"});
+  for(const auto& [file, model] : meshes)
+  {
+    const Points samples = test_support::sample_mesh(model.mesh, options.sparse_points);
+    const std::string count = std::to_string(options.sparse_points);
+    print_row(md, our_cells(options, file.filename().string(), " at " + count + " points", count, model, samples));
   }
 }
 
