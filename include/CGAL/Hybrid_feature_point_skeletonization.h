@@ -527,7 +527,8 @@ public:
     if(m_options.close_loops() && !m_surface_fallback && !level_sets())
       m_stats.loops_added = Point_set_skeletonization::internal::close_loops(
         m_graph, m_options.number_of_neighbors(), m_options.loop_distance_factor(), m_options.expected_genus(),
-        [&test](const Vec3& a, const Vec3& b) { return test.segment_is_inside(a, b); }, touching_vertices());
+        [&test](const Vec3& a, const Vec3& b) { return test.segment_is_inside(a, b); }, touching_vertices(),
+        [&test](const Vec3& a, const Vec3& b) { return test.outside_share(a, b); });
     if(prune_tubes && m_stats.loops_added > 0)
       m_stats.tube_pruned_branches += Point_set_skeletonization::internal::prune_branches_inside_tubes(m_graph, alongside);
     m_stats.smoothed_vertices = Point_set_skeletonization::internal::smooth_skeleton(m_graph, m_options.smoothing_passes());

@@ -22,6 +22,7 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 using namespace test_shapes;
@@ -409,14 +410,20 @@ TEST_CASE("A missing patch inside one object leaves it one object", "[skeleton][
   check_skeleton_invariants(run.skeleton, run.points.size());
 }
 
-TEST_CASE("Real models: knot.off has one cycle, eight.off two", "[skeleton][real]")
+TEST_CASE("Real models: knot.off has one cycle, eight.off and double-torus-example.off two", "[skeleton][real]")
 {
-  for(const auto& model : {std::make_pair(std::string("knot.off"), std::size_t(1)), std::make_pair(std::string("eight.off"), std::size_t(2))})
+  // at 20 000 points, and the two genus-2 models at 5 000 too (tubes a few spacings thick): one
+  // loop round each handle, no loose end
+  const std::vector<std::tuple<std::string, std::size_t, std::size_t> > cases = {
+    {"knot.off", 20000, 1}, {"eight.off", 20000, 2}, {"eight.off", 5000, 2},
+    {"double-torus-example.off", 20000, 2}, {"double-torus-example.off", 5000, 2}};
+  for(const auto& [name, n, genus] : cases)
   {
-    const test_support::Mesh mesh = test_support::read_mesh(model.first);
-    const Run run(test_support::sample_mesh(mesh, 20000));
-    INFO(model.first << ": " << run.topology);
-    CHECK(run.topology.cycles == model.second);
+    const Run run(test_support::sample_mesh(test_support::read_mesh(name), n));
+    INFO(name << " at " << n << " points: " << run.topology);
+    CHECK(run.topology.components == 1);
+    CHECK(run.topology.cycles == genus);
+    CHECK(run.topology.endpoints == 0);
     check_skeleton_invariants(run.skeleton, run.points.size());
   }
 }

@@ -775,6 +775,29 @@ TEST_CASE("Quality: branches inside the tubes of others go, so that 1% of noise 
   }
 }
 
+TEST_CASE("Quality: with 5% outliers the torus keeps its loop and the genus-2 shape its two", "[quality][pipeline][outliers]")
+{
+  // The suite's cases (20000 points, the suite's seed). The outliers spoil the inside test on
+  // part of the way between the two sides of a break in a tube, whose points touch; the loop
+  // closes there all the same, and the torus's skeleton stays within its tube all round.
+  struct Case { Shape shape; std::size_t cycles; };
+  const std::vector<Case> cases = {{GT_shapes::torus<K>(), 1}, {GT_shapes::genus_two<K>(), 2}};
+  for(const Case& c : cases)
+  {
+    const Sample clean = GT_shapes::sample_surface(c.shape, 20000, 1);
+    const Sample input = GT_shapes::perturb(c.shape, clean, {GT_shapes::Perturbation_kind::Outliers, 0.05, 22});
+    const Quality_run run(c.shape, input, clean);
+    INFO(c.shape.name() << ": " << run.report());
+    CHECK(run.errors.topology.components == 1);
+    CHECK(run.errors.topology.cycles == c.cycles);
+    if(c.cycles == 1)
+    {
+      CHECK(run.errors.max_skeleton_to_curves < 1);
+      CHECK(run.errors.max_curves_to_skeleton < 1);
+    }
+  }
+}
+
 TEST_CASE("Quality: the paper's Table 5 scenario, the stick human with 10, 20 and 40% of the points missing",
           "[quality][pipeline][missing]")
 {

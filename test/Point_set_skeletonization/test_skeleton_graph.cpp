@@ -27,6 +27,7 @@
 #include "emst_oracle.h"
 
 #include <algorithm>
+#include <functional>
 #include <cmath>
 #include <cstdint>
 #include <random>
@@ -1193,6 +1194,54 @@ TEST_CASE("loose ends whose points touch close a gap too wide for the distance r
   CHECK((tube.vertices[40].position - gap_middle).norm() < 1e-12);
   CHECK(cycle_rank(tube) == 1);
   check_simple_and_connected(tube);
+
+  // A thin tube whose inside test also fails at one spot on the way through the contact
+  // (normals flipped there): both ways leave the shape. Given the share of each way outside,
+  // the smaller one (a 0.06-wide spot on a way of 1.0: 0.07) is a failure of the test, not a gap.
+  const Vec3 spot = 0.5 * (p[0] + gap_middle);
+  auto sampled = [](const std::function<bool(const Vec3&)>& outside) {
+    return std::make_pair(
+      psi::Segment_test([outside](const Vec3& a, const Vec3& b) {
+        for(int i = 0; i <= 20; ++i) if(outside(a + (b - a) * (i / 20.0))) return false;
+        return true;
+      }),
+      psi::Segment_measure([outside](const Vec3& a, const Vec3& b) {
+        int n = 0;
+        for(int i = 0; i <= 20; ++i) if(outside(a + (b - a) * (i / 20.0))) ++n;
+        return n / 21.0;
+      }));
+  };
+  const auto thin = sampled([&](const Vec3& s) {
+    return s.norm() < 0.5 || (s - chord_middle).norm() < 0.08 || (s - spot).norm() < 0.03;
+  });
+  CHECK(thin.second(p[0], p[39]) > 0.1);
+  CHECK(thin.second(p[0], gap_middle) > 0);
+  Skeleton_graph flipped = emst_graph(p);
+  CHECK(psi::close_loops(flipped, 8, 2, -1, thin.first, {{0, 39, gap_middle}}) == 0);
+  CHECK(psi::close_loops(flipped, 8, 2, -1, thin.first, {{0, 39, gap_middle}}, thin.second) == 1);
+  REQUIRE(flipped.size() == 41);
+  CHECK(flipped.has_edge(0, 40));
+  CHECK(flipped.has_edge(40, 39));
+  CHECK(cycle_rank(flipped) == 1);
+  // where the failures lie at the contact instead (0.19 of that way) and on a shorter stretch
+  // of the chord (0.05 of it), the chord joins them, with no new vertex
+  const auto flipped_at_contact = sampled([&](const Vec3& s) {
+    return s.norm() < 0.5 || (s - chord_middle).norm() < 0.03 || (s - gap_middle).norm() < 0.1;
+  });
+  CHECK_FALSE(flipped_at_contact.first(p[0], p[39]));
+  Skeleton_graph chord = emst_graph(p);
+  CHECK(psi::close_loops(chord, 8, 2, -1, flipped_at_contact.first, {{0, 39, gap_middle}}, flipped_at_contact.second) == 1);
+  CHECK(chord.size() == 40);
+  CHECK(chord.has_edge(0, 39));
+  CHECK(cycle_rank(chord) == 1);
+  // two limbs apart: both ways cross the air between them over much more than a quarter
+  const auto limbs = sampled([&](const Vec3& s) {
+    return s.norm() < 0.5 || (s - chord_middle).norm() < 0.3 || (s - gap_middle).norm() < 0.3;
+  });
+  CHECK(limbs.second(p[0], p[39]) > psi::touching_outside_share);
+  Skeleton_graph apart = emst_graph(p);
+  CHECK(psi::close_loops(apart, 8, 2, -1, limbs.first, {{0, 39, gap_middle}}, limbs.second) == 0);
+  CHECK(cycle_rank(apart) == 0);
 }
 
 TEST_CASE("loop forming does not join two separate components", "[loops]")

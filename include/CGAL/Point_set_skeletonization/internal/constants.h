@@ -118,6 +118,13 @@ constexpr double loop_touching_graph_distance_ratio = 4;
 /// the points of two vertices touch when their contact strength (neighbour pairs across over
 /// k times the mean size of the two sets) is at least this
 constexpr double band_touching_strength = 0.05;
+/// where both ways between two touching vertices leave the shape, the one with the smaller
+/// share of its samples outside still joins them if that share is at most this: the inside
+/// test fails on a few samples where the normals of a thin or noisy tube flip (CGAL's knot at
+/// 5 000 points, a tube a few spacings thick: 0.17-0.22 on two samplings; misaligned scans of
+/// a statue: 0.08), while the way across the gap between two limbs is about half outside (0.44
+/// and more measured)
+constexpr double touching_outside_share = 0.25;
 /// two corners of a cycle are twins (two strands side by side) when the way between them
 /// along the cycle is at least this many times their distance: never on a circle (pi / 2 at
 /// most), all along two strands that run side by side

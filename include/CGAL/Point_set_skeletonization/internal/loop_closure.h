@@ -210,10 +210,15 @@ inline std::vector<double> local_mean_edge_lengths(const Skeleton_graph& g, cons
 /// surface, as the two sides of a break in a tube do, or a loose end and the chain it broke
 /// from) are candidates too, at any distance, and need a graph distance of
 /// only `loop_touching_graph_distance_ratio` |ab|; where their segment leaves the shape (a
-/// bent tube), they are joined through a new vertex at the centre of their contact.
+/// bent tube), they are joined through a new vertex at the centre of their contact. Where
+/// both ways leave it, `outside_share`, when given, may still let one of them through: the
+/// one with the smaller share of samples outside (the segment on a tie; through the contact,
+/// the mean of the two halves weighted by their lengths), if that share is at most
+/// `touching_outside_share` (the inside test fails on a few samples of a thin or noisy tube).
 inline std::size_t close_loops(Skeleton_graph& g, std::size_t k, double loop_factor, int expected_genus,
                                const Segment_test& segment_inside,
-                               const std::vector<Touching_vertices>& touching = {})
+                               const std::vector<Touching_vertices>& touching = {},
+                               const Segment_measure& outside_share = Segment_measure())
 {
   CGAL_precondition(expected_genus >= -1);
   if(expected_genus == 0) return 0;
@@ -282,15 +287,32 @@ inline std::size_t close_loops(Skeleton_graph& g, std::size_t k, double loop_fac
     if(!graph_distance_at_least(g, c.a, c.b, c.ratio * c.length))
     { CGAL_PSS_TRACE_LOOP("the way round is too short"); continue; }
     const Vec3 pa = g.vertices[c.a].position, pb = g.vertices[c.b].position;
-    const bool direct = segment_inside(pa, pb);
+    bool direct = segment_inside(pa, pb);
     if(!direct && !(c.through_contact && segment_inside(pa, c.contact) && segment_inside(c.contact, pb)))
-    { CGAL_PSS_TRACE_LOOP("the segment leaves the shape"); continue; }
+    {
+      if(!c.through_contact || !outside_share)
+      { CGAL_PSS_TRACE_LOOP("the segment leaves the shape"); continue; }
+      // their points touch: a short stretch outside is taken for a failure of the inside test
+      const double to = (c.contact - pa).norm(), from = (pb - c.contact).norm();
+      const double share_direct = outside_share(pa, pb);
+      const double share_contact = to + from > 0
+        ? (to * outside_share(pa, c.contact) + from * outside_share(c.contact, pb)) / (to + from) : 1.;
+      if((std::min)(share_direct, share_contact) > touching_outside_share)
+      {
+        CGAL_PSS_TRACE_LOOP("the segment leaves the shape (" << share_direct << " of it outside, " << share_contact
+                            << " of the way through the contact; at most " << touching_outside_share << ")");
+        continue;
+      }
+      direct = share_direct <= share_contact;
+      CGAL_PSS_TRACE_LOOP("a failure of the inside test on " << (std::min)(share_direct, share_contact) << " of the way"
+                          << (direct ? "" : " through the contact") << " (at most " << touching_outside_share << ")");
+    }
     std::vector<Vec3> cycle;
     for(std::size_t v : shortest_path(g, c.a, c.b)) cycle.push_back(g.vertices[v].position);
     if(!direct) cycle.push_back(c.contact);
     if(!cycle_goes_round_a_hole(cycle, segment_inside))
     { CGAL_PSS_TRACE_LOOP("the cycle goes round no hole"); continue; }
-    CGAL_PSS_TRACE_LOOP("joined");
+    CGAL_PSS_TRACE_LOOP("joined" << (direct ? "" : " through the contact"));
     if(direct) g.add_edge(c.a, c.b);
     else
     {
