@@ -415,6 +415,14 @@ void run_model(std::ostream& md, const Options& options, const fs::path& file, c
   print_row(md, row);
 }
 
+// the heading, text and header of a table with our columns only
+void begin_table_of_ours(std::ostream& md, const std::string& title, const std::string& text)
+{
+  md << "\n## " << title << "\n\n" << text << "\n\n";
+  print_row(md, {"model", "kind (genus)", "points", "ours: time (s)", "V/E", "C/E/J/L", "centredness"});
+  print_row(md, {"---", "---", "---:", "---:", "---:", "---", "---:"});
+}
+
 void run_models(std::ostream& md, const Options& options)
 {
   std::vector<fs::path> files;
@@ -446,11 +454,9 @@ void run_models(std::ostream& md, const Options& options)
     if(model.is_mesh) meshes.emplace_back(file, std::move(model));
   }
 
-  md << "\n## Mesh vertices as points\n\n"
-        "The same meshes, each given as its own vertices: sparse and, on most models, far from uniform "
-        "(fine where the mesh is curved, coarse elsewhere). Topology and genus as above; centredness on the vertices.\n\n";
-  print_row(md, {"model", "kind (genus)", "points", "ours: time (s)", "V/E", "C/E/J/L", "centredness"});
-  print_row(md, {"---", "---", "---:", "---:", "---:", "---", "---:"});
+  begin_table_of_ours(md, "Mesh vertices as points",
+                      "The same meshes, each given as its own vertices: sparse and, on most models, far from uniform "
+                      "(fine where the mesh is curved, coarse elsewhere). Topology and genus as above; centredness on the vertices.");
   for(const auto& [file, model] : meshes)
   {
     Points vertices;
@@ -459,11 +465,9 @@ void run_models(std::ostream& md, const Options& options)
   }
 
   if(options.sparse_points == 0) return;
-  md << "\n## Meshes sampled at " << options.sparse_points << " points\n\n"
-        "The same meshes sampled as above, with fewer points: thin tubes are a few spacings thick. "
-        "Topology and genus as above; centredness on these samples.\n\n";
-  print_row(md, {"model", "kind (genus)", "points", "ours: time (s)", "V/E", "C/E/J/L", "centredness"});
-  print_row(md, {"---", "---", "---:", "---:", "---:", "---", "---:"});
+  begin_table_of_ours(md, "Meshes sampled at " + std::to_string(options.sparse_points) + " points",
+                      "The same meshes sampled as above, with fewer points: thin tubes are a few spacings thick. "
+                      "Topology and genus as above; centredness on these samples.");
   for(const auto& [file, model] : meshes)
   {
     const Points samples = test_support::sample_mesh(model.mesh, options.sparse_points);

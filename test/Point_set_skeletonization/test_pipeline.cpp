@@ -414,17 +414,20 @@ TEST_CASE("Real models: knot.off has one cycle, eight.off and double-torus-examp
 {
   // at 20 000 points, and the two genus-2 models at 5 000 too (tubes a few spacings thick): one
   // loop round each handle, no loose end
-  const std::vector<std::tuple<std::string, std::size_t, std::size_t> > cases = {
-    {"knot.off", 20000, 1}, {"eight.off", 20000, 2}, {"eight.off", 5000, 2},
-    {"double-torus-example.off", 20000, 2}, {"double-torus-example.off", 5000, 2}};
-  for(const auto& [name, n, genus] : cases)
+  const std::vector<std::tuple<std::string, std::size_t, std::vector<std::size_t> > > models = {
+    {"knot.off", 1, {20000}}, {"eight.off", 2, {20000, 5000}}, {"double-torus-example.off", 2, {20000, 5000}}};
+  for(const auto& [name, genus, sizes] : models)
   {
-    const Run run(test_support::sample_mesh(test_support::read_mesh(name), n));
-    INFO(name << " at " << n << " points: " << run.topology);
-    CHECK(run.topology.components == 1);
-    CHECK(run.topology.cycles == genus);
-    CHECK(run.topology.endpoints == 0);
-    check_skeleton_invariants(run.skeleton, run.points.size());
+    const test_support::Mesh mesh = test_support::read_mesh(name);
+    for(std::size_t n : sizes)
+    {
+      const Run run(test_support::sample_mesh(mesh, n));
+      INFO(name << " at " << n << " points: " << run.topology);
+      CHECK(run.topology.components == 1);
+      CHECK(run.topology.cycles == genus);
+      CHECK(run.topology.endpoints == 0);
+      check_skeleton_invariants(run.skeleton, run.points.size());
+    }
   }
 }
 

@@ -1199,17 +1199,14 @@ TEST_CASE("loose ends whose points touch close a gap too wide for the distance r
   // (normals flipped there): both ways leave the shape. Given the share of each way outside,
   // the smaller one (a 0.06-wide spot on a way of 1.0: 0.07) is a failure of the test, not a gap.
   const Vec3 spot = 0.5 * (p[0] + gap_middle);
+  // the share of 21 samples outside, and the inside test that none is
   auto sampled = [](const std::function<bool(const Vec3&)>& outside) {
-    return std::make_pair(
-      psi::Segment_test([outside](const Vec3& a, const Vec3& b) {
-        for(int i = 0; i <= 20; ++i) if(outside(a + (b - a) * (i / 20.0))) return false;
-        return true;
-      }),
-      psi::Segment_measure([outside](const Vec3& a, const Vec3& b) {
-        int n = 0;
-        for(int i = 0; i <= 20; ++i) if(outside(a + (b - a) * (i / 20.0))) ++n;
-        return n / 21.0;
-      }));
+    const psi::Segment_measure share = [outside](const Vec3& a, const Vec3& b) {
+      int n = 0;
+      for(int i = 0; i <= 20; ++i) if(outside(a + (b - a) * (i / 20.0))) ++n;
+      return n / 21.0;
+    };
+    return std::make_pair(psi::Segment_test([share](const Vec3& a, const Vec3& b) { return share(a, b) == 0; }), share);
   };
   const auto thin = sampled([&](const Vec3& s) {
     return s.norm() < 0.5 || (s - chord_middle).norm() < 0.08 || (s - spot).norm() < 0.03;
