@@ -385,6 +385,7 @@ py::dict statistics_dict(const PSS::Statistics& st)
   d["normals_from_input"] = st.normals_from_input;
   d["input_normals_reoriented"] = st.input_normals_reoriented;
   d["unoriented_normals"] = st.unoriented_normals;
+  d["orientation_seam_flips"] = st.orientation_seam_flips;
   d["normals_flipped"] = st.normals_flipped;
   d["optimization_kept"] = st.optimization_kept;
   d["solver_iterations"] = st.solver_iterations;

@@ -7,7 +7,7 @@
 //
 // usage: bench_quality [data_folder [output_folder]] [--no-shapes] [--no-models] [--points N]
 //                      [--sparse-points N] [--method level-sets|feature-points] [--outlier-ratio R]
-//                      [--no-smoothing] [--shape NAME]
+//                      [--no-smoothing] [--long-pair-factor G] [--shape NAME]
 //   --sparse-points  a second sampling of the meshes (default 5000 points; 0: none)
 //   --shape          only the ground-truth shapes whose name contains NAME
 //   data_folder      default: <source>/test/Point_set_skeletonization/data (the models bundled with the tests)
@@ -123,7 +123,7 @@ std::string describe(const PSS::Statistics& s)
   return o.str();
 }
 
-// the settings of every run of ours (--method, --outlier-ratio and --no-smoothing change them)
+// the settings of every run of ours (--method, --outlier-ratio, --no-smoothing and --long-pair-factor change them)
 PSS::Parameters& our_parameters()
 {
   static PSS::Parameters parameters;
@@ -202,6 +202,11 @@ Options parse_options(int argc, char** argv)
     {
       try { our_parameters().outlier_ratio(std::atof(argv[++i])); }
       catch(const std::exception& e) { std::cerr << "--outlier-ratio: " << e.what() << "\n"; std::exit(1); }
+    }
+    else if(a == "--long-pair-factor" && i + 1 < argc)
+    {
+      try { our_parameters().long_pair_factor(std::atof(argv[++i])); }
+      catch(const std::exception& e) { std::cerr << "--long-pair-factor: " << e.what() << "\n"; std::exit(1); }
     }
     else positional.push_back(a);
   }

@@ -273,7 +273,7 @@ void print_statistics(const PSS::Statistics& st)
             << "), spacing " << st.average_spacing << ", noise level " << st.noise_level << " spacings"
             << (st.points_smoothed ? " (points smoothed)" : "") << "\n"
             << "normals: " << (st.normals_from_input ? (st.input_normals_reoriented ? "from the input, oriented again" : "from the input") : "estimated")
-            << ", unoriented " << st.unoriented_normals
+            << ", unoriented " << st.unoriented_normals << ", flipped at seams " << st.orientation_seam_flips
             << ", optimisation kept " << st.optimization_kept << "\n"
             << "feature points " << st.feature_points << " (distance " << st.distance_feature_points << ", curvature " << st.curvature_feature_points << ")\n"
             << "pairs: on ray " << st.pairs_on_ray << ", fallback " << st.pairs_fallback << ", no facet " << st.pairs_without_facet

@@ -267,6 +267,7 @@ public:
         throw Point_set_skeletonization::Cancelled();
       m_stats.normals_flipped = estimation.flipped_globally;
     }
+    m_stats.orientation_seam_flips = estimation.seam_flips;
     m_normals = std::move(estimation.normals);
     m_oriented = std::move(estimation.oriented);
     m_stats.unoriented_normals = std::size_t(std::count(m_oriented.begin(), m_oriented.end(), 0));

@@ -409,6 +409,39 @@ TEST_CASE("Torus: outward normals, with the tree on every point or on a subset",
   CHECK(double(outward) >= 0.995 * double(points.size()));
 }
 
+TEST_CASE("An orientation flipped on part of a torus is mended at its seams", "[normals]")
+{
+  // CGAL's tree can hop between two parts close together and flip the far one: here the half
+  // x > 0.3 of a torus is flipped, which leaves two seams across the tube
+  const Sample s = torus(6000, 3, 1);
+  Analytic_setup setup(s);
+  const PSSI::Neighbor_lists lists = setup.neighbor_lists(17);
+  std::vector<V> normals = s.normals;
+  std::size_t flipped_half = 0;
+  for(std::size_t i = 0; i < normals.size(); ++i)
+    if(s.points[i].x() > 0.3) { normals[i] = -normals[i]; ++flipped_half; }
+  REQUIRE(flipped_half > normals.size() / 3);
+  const std::size_t mended = PSSI::repair_orientation_seams(setup.positions, lists, setup.oriented, normals);
+  CHECK(mended >= flipped_half - flipped_half / 100);
+  CHECK(mended <= flipped_half + flipped_half / 100);
+  PSSI::orient_objects_outwards(setup.positions, lists, setup.oriented, normals);
+  std::size_t outward = 0;
+  for(std::size_t i = 0; i < normals.size(); ++i)
+    if(normals[i].dot(s.normals[i]) > 0) ++outward;
+  CHECK(outward == normals.size());
+
+  // consistent normals, exact or off by up to 30 degrees, are left as they are
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for(double tilt : {0., std::tan(30 * pi / 180) / std::sqrt(3.)})
+  {
+    std::vector<V> noisy = s.normals;
+    for(V& n : noisy) n = (n + tilt * V(u(rng), u(rng), u(rng))).normalized();
+    CAPTURE(tilt);
+    CHECK(PSSI::repair_orientation_seams(setup.positions, lists, setup.oriented, noisy) == 0);
+  }
+}
+
 TEST_CASE("Normal optimisation leaves constant normals unchanged", "[normals]")
 {
   Sample s;

@@ -303,9 +303,10 @@ TEST_CASE("Several objects: a hand beside a torus, each with its own skeleton", 
 
 TEST_CASE("A thin plate: the thin-part warning and level sets give a curve across it where the paper's stages give a net", "[skeleton][thin]")
 {
-  // 8 x 8 x 0.3 at 15 000 points: the plate is about 3 spacings thick, thinner than the reach
-  // of the MST orientation, so both faces get normals of one sign and no chord crosses it
-  const double a = 8, c = 0.3;
+  // 8 x 8 x 0.15 at 15 000 points: the plate is about 1.5 spacings thick, thinner than the
+  // reach of the MST orientation, so both faces get normals of one sign and no chord crosses it
+  // (at 3 spacings, the tree flips one face with a seam along the rim, which is mended)
+  const double a = 8, c = 0.15;
   const Points plate = to_points(box_surface(15000, a, a, c).points);
   {
     const Run run(plate);
@@ -410,12 +411,14 @@ TEST_CASE("A missing patch inside one object leaves it one object", "[skeleton][
   check_skeleton_invariants(run.skeleton, run.points.size());
 }
 
-TEST_CASE("Real models: knot.off has one cycle, eight.off and double-torus-example.off two", "[skeleton][real]")
+TEST_CASE("Real models: knot.off has one cycle, eight.off and double-torus-example.off two, at 20 000 and 5 000 points", "[skeleton][real]")
 {
-  // at 20 000 points, and the two genus-2 models at 5 000 too (tubes a few spacings thick): one
-  // loop round each handle, no loose end
+  // at 20 000 and 5 000 points (tubes a few spacings thick; at 5 000, the orientation of the
+  // knot's normals hops where its tube passes close to itself, and is mended): one loop round
+  // each handle, no loose end but one on the knot at 5 000 points, where a stretch of one lobe
+  // keeps no centroid (the long-pair rule rejects more than half of its pairs)
   const std::vector<std::tuple<std::string, std::size_t, std::vector<std::size_t> > > models = {
-    {"knot.off", 1, {20000}}, {"eight.off", 2, {20000, 5000}}, {"double-torus-example.off", 2, {20000, 5000}}};
+    {"knot.off", 1, {20000, 5000}}, {"eight.off", 2, {20000, 5000}}, {"double-torus-example.off", 2, {20000, 5000}}};
   for(const auto& [name, genus, sizes] : models)
   {
     const test_support::Mesh mesh = test_support::read_mesh(name);
@@ -425,7 +428,7 @@ TEST_CASE("Real models: knot.off has one cycle, eight.off and double-torus-examp
       INFO(name << " at " << n << " points: " << run.topology);
       CHECK(run.topology.components == 1);
       CHECK(run.topology.cycles == genus);
-      CHECK(run.topology.endpoints == 0);
+      CHECK(run.topology.endpoints <= (name == "knot.off" && n == 5000 ? 1u : 0u));
       check_skeleton_invariants(run.skeleton, run.points.size());
     }
   }

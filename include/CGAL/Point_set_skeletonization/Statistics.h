@@ -40,6 +40,7 @@ struct Statistics
   bool input_normals_reoriented = false; ///< the input normals were not consistently oriented and were oriented again
   std::size_t unoriented_normals = 0;    ///< points the orientation did not reach (not used further)
   bool normals_flipped = false;          ///< all normals were flipped to point outwards
+  std::size_t orientation_seam_flips = 0; ///< normals flipped where the orientation had hopped between two parts close together
   std::size_t optimization_kept = 0;     ///< points whose optimised normal degenerated (input normal kept)
   std::size_t solver_iterations = 0;     ///< conjugate gradient iterations of the coupled system
   /// @}

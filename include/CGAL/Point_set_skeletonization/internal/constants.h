@@ -56,6 +56,18 @@ constexpr double input_normal_disagreement = 0.05;
 /// propagation takes the sign of a neighbour whose normal is within this angle (degrees)
 /// of its own line, which keeps it on its own sheet where two sheets are close
 constexpr double propagation_similar_angle = 30;
+/// a link between two neighbours lies along the surface when the cosine of its angle with
+/// both normals is at most this (a link across a gap or a thin part runs along them)
+constexpr double seam_link_tangential = 0.3;
+/// neighbours side by side on a sheet whose normals have a cosine above this lie on one
+/// patch of consistent orientation
+constexpr double seam_patch_agreement = 0.8;
+/// two neighbours side by side on a sheet whose normals have a cosine below this lie on the
+/// two sides of an orientation seam
+constexpr double seam_link_opposite = -0.5;
+/// two patches are joined by at least this many more links of one kind than of the other:
+/// fewer are noise
+constexpr std::size_t seam_min_links = 10;
 /// the Laplacian weight h / |p_q - p_i| of the normal optimisation is capped here: random
 /// sampling puts some neighbours at a tiny distance, and one of them would dominate
 constexpr double laplacian_weight_cap = 4;

@@ -16,6 +16,7 @@
 #include <CGAL/Point_set_skeletonization/internal/constants.h>
 #include <CGAL/Point_set_skeletonization/internal/conversions.h>
 #include <CGAL/Point_set_skeletonization/internal/Neighbor_search.h>
+#include <CGAL/Point_set_skeletonization/internal/Disjoint_sets.h>
 #include <CGAL/Point_set_skeletonization/internal/parallel_for.h>
 #include <CGAL/pca_estimate_normals.h>
 #include <CGAL/mst_orient_normals.h>
@@ -24,6 +25,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <map>
 #include <numeric>
 #include <vector>
 
@@ -36,6 +38,7 @@ struct Normal_estimation_result
   std::vector<Vec3> normals;        // unit, outward where oriented
   std::vector<char> oriented;       // 0 for the points that the MST did not reach
   bool flipped_globally = false;
+  std::size_t seam_flips = 0;       // normals flipped by repair_orientation_seams
 };
 
 // The fraction of neighbour pairs whose normals point to opposite sides: near 0 for
@@ -98,6 +101,126 @@ void propagate_orientation(const Neighbor_lists& neighbors, std::vector<Vec3>& n
     changed = next != oriented;
     oriented = next;
   }
+}
+
+// Where two parts pass closer than the reach of the k-NN graph (the crossing of a knot, two
+// fingers side by side), CGAL's tree may hop across the gap: the normals of two facing sheets
+// lie on parallel lines, so the hop is cheap, and it flips the whole far part. The flip leaves
+// a seam on the surface, a curve along which neighbours side by side on one sheet have
+// opposite normals. The repair cuts the surface into patches joined by links along the
+// surface whose normals agree closely; each link along the surface between two patches then
+// votes for the same sign (normals that agree) or for opposite signs (normals that oppose).
+// Pairs of patches are joined by their votes, the clearest first, in a union-find with
+// parity, and each joined set flips the side with fewer points. Returns the number of normals
+// it flipped.
+inline std::size_t repair_orientation_seams(const std::vector<Vec3>& positions, const Neighbor_lists& neighbors,
+                                            const std::vector<char>& oriented, std::vector<Vec3>& normals)
+{
+  const std::size_t n = positions.size();
+  // the cosine of the two normals of a link along the surface; 0 (no vote) for other links
+  auto link_cosine = [&](std::size_t i, std::size_t j)
+  {
+    if(i == j || !oriented[i] || !oriented[j]) return 0.;
+    Vec3 d = positions[j] - positions[i];
+    const double length = d.norm();
+    if(length == 0) return 0.;
+    d /= length;
+    if(std::abs(d.dot(normals[i])) > seam_link_tangential || std::abs(d.dot(normals[j])) > seam_link_tangential)
+      return 0.;
+    return normals[i].dot(normals[j]);
+  };
+
+  Disjoint_sets patches(n);
+  for(std::size_t i = 0; i < n; ++i)
+    for(const std::size_t* it = neighbors.begin(i); it != neighbors.end(i); ++it)
+      if(link_cosine(i, *it) > seam_patch_agreement) patches.unite(i, *it);
+  // the votes between two patches: agreeing links count +1, opposing ones -1
+  std::map<std::pair<std::size_t, std::size_t>, long> votes;
+  bool opposing = false;
+  for(std::size_t i = 0; i < n; ++i)
+    for(const std::size_t* it = neighbors.begin(i); it != neighbors.end(i); ++it)
+    {
+      const double c = link_cosine(i, *it);
+      if(c == 0 || (c < 0 && c >= seam_link_opposite)) continue;
+      const std::size_t a = patches.find(i), b = patches.find(*it);
+      if(a == b) continue;
+      votes[std::minmax(a, b)] += c > 0 ? 1 : -1;
+      if(c < 0) opposing = true;
+    }
+  if(!opposing) return 0;
+
+  std::vector<std::pair<long, std::pair<std::size_t, std::size_t> > > order;
+  for(const auto& vote : votes)
+    if(std::abs(vote.second) >= long(seam_min_links)) order.push_back({vote.second, vote.first});
+  std::sort(order.begin(), order.end(), [](const auto& x, const auto& y)
+            { return std::abs(x.first) != std::abs(y.first) ? std::abs(x.first) > std::abs(y.first) : x.second < y.second; });
+
+  // parity union-find over the patch roots: parity[r] is 1 when r's sign is the opposite of
+  // its parent's
+  std::vector<std::size_t> parent(n), weight(n, 0);
+  std::vector<char> parity(n, 0);
+  std::iota(parent.begin(), parent.end(), std::size_t(0));
+  for(std::size_t i = 0; i < n; ++i) if(oriented[i]) ++weight[patches.find(i)];
+  auto root_of = [&](std::size_t a, char& sign)
+  {
+    sign = 0;
+    while(parent[a] != a) { sign ^= parity[a]; a = parent[a]; }
+    return a;
+  };
+  for(const auto& vote : order)
+  {
+    char sa, sb;
+    std::size_t ra = root_of(vote.second.first, sa), rb = root_of(vote.second.second, sb);
+    if(ra == rb) continue;  // already joined, by clearer votes
+    if(weight[ra] < weight[rb]) { std::swap(ra, rb); std::swap(sa, sb); }
+    parent[rb] = ra;
+    parity[rb] = char(sa ^ sb ^ (vote.first < 0 ? 1 : 0));
+    weight[ra] += weight[rb];
+  }
+
+  // flip, in each joined set, the points of the sign with fewer points
+  std::vector<char> sign(n, 0);
+  std::vector<std::size_t> root(n, no_index), opposite(n, 0);
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    if(!oriented[i]) continue;
+    root[i] = root_of(patches.find(i), sign[i]);
+    if(sign[i]) ++opposite[root[i]];
+  }
+  std::size_t flipped = 0;
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    if(root[i] == no_index) continue;
+    const bool minority = 2 * opposite[root[i]] > weight[root[i]] ? !sign[i] : bool(sign[i]);
+    if(minority) { normals[i] = -normals[i]; ++flipped; }
+  }
+  return flipped;
+}
+
+// Each object (a connected part of the k-NN graph of the oriented points) outwards on its
+// own; returns whether the largest one was flipped.
+inline bool orient_objects_outwards(const std::vector<Vec3>& positions, const Neighbor_lists& neighbors,
+                                    const std::vector<char>& oriented, std::vector<Vec3>& normals)
+{
+  const std::size_t n = positions.size();
+  Disjoint_sets objects(n);
+  for(std::size_t i = 0; i < n; ++i)
+    for(const std::size_t* it = neighbors.begin(i); it != neighbors.end(i); ++it)
+      if(oriented[i] && oriented[*it]) objects.unite(i, *it);
+  std::vector<std::vector<std::size_t> > members(n);
+  for(std::size_t i = 0; i < n; ++i) if(oriented[i]) members[objects.find(i)].push_back(i);
+  bool largest_flipped = false;
+  std::size_t largest = 0;
+  for(const auto& object : members)
+  {
+    if(object.empty()) continue;
+    std::vector<Vec3> object_positions, object_normals;
+    for(std::size_t i : object) { object_positions.push_back(positions[i]); object_normals.push_back(normals[i]); }
+    const bool flipped = orient_outwards(object_positions, std::vector<char>(object.size(), 1), object_normals);
+    if(flipped) for(std::size_t i : object) normals[i] = -normals[i];
+    if(object.size() > largest) { largest = object.size(); largest_flipped = flipped; }
+  }
+  return largest_flipped;
 }
 
 // The points that CGAL's minimum spanning tree orients: every point, or, from 10 000 points
@@ -182,6 +305,9 @@ void orient_normals(const std::vector<typename GT::Point_3>& points, const std::
     if(component.size() > largest) { largest = component.size(); result.flipped_globally = flipped; }
   }
   if(subset.size() < n) propagate_orientation<ConcurrencyTag>(neighbors, result.normals, result.oriented);
+  result.seam_flips = repair_orientation_seams(positions, neighbors, result.oriented, result.normals);
+  if(result.seam_flips > 0 && orient_objects_outwards(positions, neighbors, result.oriented, result.normals))
+    result.flipped_globally = !result.flipped_globally;
 }
 
 // PCA normals, then orient_normals (with `alongside`). `callback` follows CGAL's convention:
