@@ -10,7 +10,8 @@
 #define CGAL_POINT_SET_SKELETONIZATION_INTERNAL_NORMAL_ESTIMATION_H
 
 // Section 4.2 (a): unoriented normals by PCA and their orientation by a minimum spanning
-// tree, both from CGAL's Point_set_processing_3, then a global outward check.
+// tree, both from CGAL's Point_set_processing_3, then a repair of the seams where the tree
+// flipped part of the surface, and a global outward check.
 
 #include <CGAL/Point_set_skeletonization/internal/pipeline_data.h>
 #include <CGAL/Point_set_skeletonization/internal/constants.h>
@@ -245,8 +246,9 @@ inline std::vector<std::size_t> orientation_subset(std::size_t n, std::size_t st
 // Orients `normals` (unit or zero) consistently with CGAL's minimum spanning tree, each
 // object by its own tree, then each object outwards. The trees orient the points of
 // orientation_subset(), and the others are oriented in waves from them
-// (propagate_orientation). The trees are sequential code: with the parallel tag,
-// `alongside` (if set) runs at the same time on the other cores.
+// (propagate_orientation). Then the seams are mended (repair_orientation_seams) and, where
+// that flipped normals, each object is made to point outwards again. The trees are sequential
+// code: with the parallel tag, `alongside` (if set) runs at the same time on the other cores.
 template <class ConcurrencyTag, class GT>
 void orient_normals(const std::vector<typename GT::Point_3>& points, const std::vector<Vec3>& positions,
                     const Neighbor_lists& neighbors, std::size_t k_geom, std::size_t step, std::size_t max_points,
