@@ -636,6 +636,18 @@ TEST_CASE("write_file_atomically writes the file on success", "[io][file]")
   CHECK(folder.file_names() == std::vector<std::string>{ "skeleton.ply" });
 }
 
+TEST_CASE("write_file_atomically writes a device in place", "[io][file]")
+{
+  // the rename of a temporary file onto /dev/null would replace the device by a regular file
+  REQUIRE(fs::is_character_file("/dev/null"));
+  bool called = false;
+  CHECK(PSS::IO::write_file_atomically("/dev/null", [&](std::ostream& os) { called = true; os << "discarded\n"; return true; }));
+  CHECK(called);
+  CHECK(fs::is_character_file("/dev/null"));
+  CHECK_FALSE(PSS::IO::write_file_atomically("/dev/null", [](std::ostream&) { return false; }));
+  CHECK(fs::is_character_file("/dev/null"));
+}
+
 TEST_CASE("write_file_atomically keeps an existing file when the writer fails", "[io][file]")
 {
   Temporary_folder folder;

@@ -24,6 +24,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <limits>
@@ -31,6 +32,7 @@
 #include <ostream>
 #include <random>
 #include <string>
+#include <system_error>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -618,7 +620,9 @@ bool write_SVG(std::ostream& os,
 /// which is then renamed to `path`. On POSIX systems the rename atomically replaces an existing
 /// file. If `writer` returns `false`, if a stream operation or the rename fails, or if `writer`
 /// throws, the temporary file is removed and an existing file at `path` is left untouched;
-/// an exception is rethrown after that cleanup.
+/// an exception is rethrown after that cleanup. An existing `path` that is neither a regular
+/// file nor a folder (a device such as `/dev/null` or `/dev/stdout`, a named pipe) is written
+/// in place: a rename would replace the device by a regular file.
 ///
 /// \tparam Writer a callable with the signature `bool(std::ostream&)`, e.g. a lambda that calls
 ///         `write_PLY()` and returns its result
@@ -626,10 +630,24 @@ bool write_SVG(std::ostream& os,
 /// \param path the file to write
 /// \param writer the function that writes the content to the stream it is given
 ///
-/// \returns `true` if the file was written and renamed to `path`, `false` otherwise.
+/// \returns `true` if the file was written and renamed to `path` (or written in place),
+/// `false` otherwise.
 template <class Writer>
 bool write_file_atomically(const std::string& path, Writer&& writer)
 {
+  std::error_code status_error;
+  const std::filesystem::file_status status = std::filesystem::status(path, status_error);
+  if(!status_error && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)
+     && !std::filesystem::is_directory(status))
+  {
+    std::ofstream device(path.c_str(), std::ios_base::out | std::ios_base::binary);
+    if(!device.is_open())
+      return false;
+    const bool written = writer(static_cast<std::ostream&>(device));
+    device.flush();
+    return written && device.good();
+  }
+
   // The suffix mixes a process-wide counter, the clock and a random number, so that two
   // writers, in this or another process, never share a temporary file.
   static std::atomic<unsigned long> counter(0);
