@@ -198,6 +198,25 @@ inline std::size_t repair_orientation_seams(const std::vector<Vec3>& positions, 
   return flipped;
 }
 
+// Each group of points (an object) outwards on its own (orient_outwards); returns whether the
+// largest group was flipped.
+inline bool orient_groups_outwards(const std::vector<Vec3>& positions, const std::vector<std::vector<std::size_t> >& groups,
+                                   std::vector<Vec3>& normals)
+{
+  bool largest_flipped = false;
+  std::size_t largest = 0;
+  for(const auto& group : groups)
+  {
+    if(group.empty()) continue;
+    std::vector<Vec3> group_positions, group_normals;
+    for(std::size_t i : group) { group_positions.push_back(positions[i]); group_normals.push_back(normals[i]); }
+    const bool flipped = orient_outwards(group_positions, std::vector<char>(group.size(), 1), group_normals);
+    if(flipped) for(std::size_t i : group) normals[i] = -normals[i];
+    if(group.size() > largest) { largest = group.size(); largest_flipped = flipped; }
+  }
+  return largest_flipped;
+}
+
 // Each object (a connected part of the k-NN graph of the oriented points) outwards on its
 // own; returns whether the largest one was flipped.
 inline bool orient_objects_outwards(const std::vector<Vec3>& positions, const Neighbor_lists& neighbors,
@@ -208,20 +227,16 @@ inline bool orient_objects_outwards(const std::vector<Vec3>& positions, const Ne
   for(std::size_t i = 0; i < n; ++i)
     for(const std::size_t* it = neighbors.begin(i); it != neighbors.end(i); ++it)
       if(oriented[i] && oriented[*it]) objects.unite(i, *it);
-  std::vector<std::vector<std::size_t> > members(n);
-  for(std::size_t i = 0; i < n; ++i) if(oriented[i]) members[objects.find(i)].push_back(i);
-  bool largest_flipped = false;
-  std::size_t largest = 0;
-  for(const auto& object : members)
+  std::vector<std::size_t> group_of(n, no_index);
+  std::vector<std::vector<std::size_t> > groups;
+  for(std::size_t i = 0; i < n; ++i)
   {
-    if(object.empty()) continue;
-    std::vector<Vec3> object_positions, object_normals;
-    for(std::size_t i : object) { object_positions.push_back(positions[i]); object_normals.push_back(normals[i]); }
-    const bool flipped = orient_outwards(object_positions, std::vector<char>(object.size(), 1), object_normals);
-    if(flipped) for(std::size_t i : object) normals[i] = -normals[i];
-    if(object.size() > largest) { largest = object.size(); largest_flipped = flipped; }
+    if(!oriented[i]) continue;
+    std::size_t& g = group_of[objects.find(i)];
+    if(g == no_index) { g = groups.size(); groups.emplace_back(); }
+    groups[g].push_back(i);
   }
-  return largest_flipped;
+  return orient_groups_outwards(positions, groups, normals);
 }
 
 // The points that CGAL's minimum spanning tree orients: every point, or, from 10 000 points
@@ -291,21 +306,7 @@ void orient_normals(const std::vector<typename GT::Point_3>& points, const std::
     if(len == 0) result.oriented[i] = 0;
   }
   // each object outwards on its own
-  std::size_t largest = 0;
-  for(const auto& component : components)
-  {
-    std::vector<Vec3> component_positions;
-    std::vector<Vec3> component_normals;
-    for(std::size_t i : component)
-    {
-      component_positions.push_back(positions[i]);
-      component_normals.push_back(result.normals[i]);
-    }
-    const bool flipped = orient_outwards(component_positions, std::vector<char>(component.size(), 1), component_normals);
-    if(flipped)
-      for(std::size_t i : component) result.normals[i] = -result.normals[i];
-    if(component.size() > largest) { largest = component.size(); result.flipped_globally = flipped; }
-  }
+  result.flipped_globally = orient_groups_outwards(positions, components, result.normals);
   if(subset.size() < n) propagate_orientation<ConcurrencyTag>(neighbors, result.normals, result.oriented);
   result.seam_flips = repair_orientation_seams(positions, neighbors, result.oriented, result.normals);
   if(result.seam_flips > 0 && orient_objects_outwards(positions, neighbors, result.oriented, result.normals))
