@@ -617,7 +617,8 @@ TEST_CASE("Quality: clean Y, torus and stick human, exact topology and centredne
 
 TEST_CASE("Quality: centredness >= 0.90 on the other clean tube shapes", "[quality][pipeline]")
 {
-  for(const Shape& shape : {GT_shapes::bent_tube<K>(), GT_shapes::helix<K>(), GT_shapes::star<K>(), GT_shapes::genus_two<K>()})
+  for(const Shape& shape : {GT_shapes::bent_tube<K>(), GT_shapes::helix<K>(), GT_shapes::star<K>(), GT_shapes::genus_two<K>(),
+                            GT_shapes::lattice<K>()})
     check_clean_shape(shape, 20000);
 }
 

@@ -645,6 +645,37 @@ Shape<GT> genus_two()
   return Shape<GT>("genus 2", tubes, Topology{1, 0, 2, 2});
 }
 
+// returns a lattice of tubes of radius 0.7 with six square holes, a plate with holes: the
+// centre lines of a grid of 3 by 2 squares of side 4 in the plane z = 0 (a closed rectangle
+// from (0,0) to (12,8), one line across at y = 4 and two at x = 4 and x = 8).
+// Expected topology: 1 component, no endpoint, 8 junctions (the 6 nodes on the rim, of
+// degree 3, and the 2 inside, of degree 4), 6 cycles.
+template <class GT>
+Shape<GT> lattice()
+{
+  const auto point = [](double x, double y, double z) { return internal::make_point<GT>(x, y, z); };
+  const double r = 0.7;
+  std::vector<Tube<GT> > tubes;
+  Tube<GT> rim;
+  rim.radius = r;
+  rim.closed = true;
+  rim.centre = {point(0, 0, 0), point(12, 0, 0), point(12, 8, 0), point(0, 8, 0)};
+  tubes.push_back(rim);
+  // the inner lines end on the rim's centre line, so their round ends lie inside the rim
+  Tube<GT> across;
+  across.radius = r;
+  across.centre = {point(0, 4, 0), point(12, 4, 0)};
+  tubes.push_back(across);
+  for(double x : {4., 8.})
+  {
+    Tube<GT> up;
+    up.radius = r;
+    up.centre = {point(x, 0, 0), point(x, 8, 0)};
+    tubes.push_back(up);
+  }
+  return Shape<GT>("lattice", tubes, Topology{1, 0, 8, 6});
+}
+
 // returns a stick human with a torso of radius 0.8, a head and neck of radius 0.5,
 // arms of radius 0.35 and legs of radius 0.42.
 // Expected topology: 1 component, 5 endpoints, 2 junctions (shoulders, of degree 4, and hips),
@@ -746,12 +777,12 @@ Shape<GT> thin_tree()
 }
 
 // returns every shape of the quality suite: capped cylinder, bent tube, helix, Y,
-// 5-arm star, torus, genus 2, stick human, binary tree and thin tree.
+// 5-arm star, torus, genus 2, lattice, stick human, binary tree and thin tree.
 template <class GT>
 std::vector<Shape<GT> > all_shapes()
 {
   return {capped_cylinder<GT>(), bent_tube<GT>(), helix<GT>(), y_shape<GT>(), star<GT>(),
-          torus<GT>(), genus_two<GT>(), stick_human<GT>(), binary_tree<GT>(), thin_tree<GT>()};
+          torus<GT>(), genus_two<GT>(), lattice<GT>(), stick_human<GT>(), binary_tree<GT>(), thin_tree<GT>()};
 }
 
 } // namespace Ground_truth
