@@ -180,6 +180,7 @@ const std::vector<Setting>& settings()
     enum_setting<PSS::Centroid_rule>("centroid_rule", &P::centroid_rule, &P::centroid_rule),
     value_setting<double>("facet_dead_zone", &P::facet_dead_zone, &P::facet_dead_zone),
     value_setting<double>("long_pair_factor", &P::long_pair_factor, &P::long_pair_factor),
+    value_setting<double>("long_pair_gap_factor", &P::long_pair_gap_factor, &P::long_pair_gap_factor),
     value_setting<double>("ball_ratio", &P::ball_ratio, &P::ball_ratio),
     value_setting<double>("max_chord_angle", &P::max_chord_angle, &P::max_chord_angle),
     value_setting<std::size_t>("max_relevant_point_visits", &P::max_relevant_point_visits, &P::max_relevant_point_visits),
@@ -397,6 +398,7 @@ py::dict statistics_dict(const PSS::Statistics& st)
   d["pairs_without_facet"] = st.pairs_without_facet;
   d["pairs_without_relevant_point"] = st.pairs_without_relevant_point;
   d["pairs_rejected_long"] = st.pairs_rejected_long;
+  d["pairs_kept_in_gaps"] = st.pairs_kept_in_gaps;
   d["pairs_rejected_skewed"] = st.pairs_rejected_skewed;
   d["pairs_rejected_outside"] = st.pairs_rejected_outside;
   d["pairs_rejected_ball"] = st.pairs_rejected_ball;

@@ -155,6 +155,8 @@ std::vector<Setting> settings()
          [](PSS::Parameters& p, double v) { p.facet_dead_zone(v); });
   number("long-pair-factor", "gamma, Sec. 4.3: reject pairs longer than gamma x the local mean", d.long_pair_factor(),
          [](PSS::Parameters& p, double v) { p.long_pair_factor(v); });
+  number("long-pair-gap-factor", "a long pair up to this x the local mean still fills a gap between centroids (0: off)",
+         d.long_pair_gap_factor(), [](PSS::Parameters& p, double v) { p.long_pair_gap_factor(v); });
   number("ball-ratio", "beta: reject centroids closer to the surface than beta x step (0: off)", d.ball_ratio(),
          [](PSS::Parameters& p, double v) { p.ball_ratio(v); });
   number("max-chord-angle", "largest angle (degrees) between a chord and the normal at its relevant point (180: off)", d.max_chord_angle(),
@@ -278,6 +280,7 @@ void print_statistics(const PSS::Statistics& st)
             << "feature points " << st.feature_points << " (distance " << st.distance_feature_points << ", curvature " << st.curvature_feature_points << ")\n"
             << "pairs: on ray " << st.pairs_on_ray << ", fallback " << st.pairs_fallback << ", no facet " << st.pairs_without_facet
             << ", no relevant point " << st.pairs_without_relevant_point << "; rejected long " << st.pairs_rejected_long
+            << " (" << st.pairs_kept_in_gaps << " more kept in gaps)"
             << ", skewed " << st.pairs_rejected_skewed << ", outside " << st.pairs_rejected_outside
             << ", ball " << st.pairs_rejected_ball << "\n"
             << "centroids " << st.centroids << "\n"

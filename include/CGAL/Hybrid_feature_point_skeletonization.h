@@ -365,10 +365,12 @@ public:
     }
     flag_thin_parts(valid);
 
+    psi::Shifting_settings shifting(m_options);
+    if(m_stats.noise_level > psi::gap_filling_noise_level) shifting.long_pair_gap_factor = 0;
     m_shift = psi::shift_feature_points<ConcurrencyTag>(*m_search, m_positions, m_pairs.pairs, valid, normals,
-                                                        curvatures, candidate_normals(),
-                                                        psi::Shifting_settings(m_options), m_traits);
+                                                        curvatures, candidate_normals(), shifting, m_traits);
     m_stats.pairs_rejected_long = m_shift.rejected_long;
+    m_stats.pairs_kept_in_gaps = m_shift.long_kept_in_gaps;
     m_stats.pairs_rejected_ball = m_shift.rejected_ball;
     m_stats.pairs_rejected_skewed = m_shift.rejected_skewed;
     m_stats.pairs_rejected_outside = m_shift.rejected_outside;

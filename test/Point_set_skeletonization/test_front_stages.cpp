@@ -151,6 +151,8 @@ TEST_CASE("Parameters default to the paper's Table 1", "[parameters]")
   CHECK_FALSE(paper.prune_inside_tubes());
   CHECK(p.complete_thin_parts());
   CHECK_FALSE(paper.complete_thin_parts());
+  CHECK(p.long_pair_gap_factor() == 1.5);
+  CHECK(paper.long_pair_gap_factor() == 0);
 }
 
 TEST_CASE("Every setting refuses a value outside its range, in every build type", "[parameters]")
@@ -172,6 +174,7 @@ TEST_CASE("Every setting refuses a value outside its range, in every build type"
     {"tube_radius_factor", {[](PSS::Parameters& p) { p.tube_radius_factor(0); }}},
     {"facet_dead_zone", {[](PSS::Parameters& p) { p.facet_dead_zone(0.5); }, [](PSS::Parameters& p) { p.facet_dead_zone(-0.01); }}},
     {"long_pair_factor", {[](PSS::Parameters& p) { p.long_pair_factor(0); }}},
+    {"long_pair_gap_factor", {[](PSS::Parameters& p) { p.long_pair_gap_factor(-1); }, [=](PSS::Parameters& p) { p.long_pair_gap_factor(inf); }}},
     {"ball_ratio", {[](PSS::Parameters& p) { p.ball_ratio(1.01); }, [](PSS::Parameters& p) { p.ball_ratio(-0.01); }}},
     {"max_chord_angle", {[](PSS::Parameters& p) { p.max_chord_angle(0); }, [](PSS::Parameters& p) { p.max_chord_angle(181); }}},
     {"object_link_factor", {[](PSS::Parameters& p) { p.object_link_factor(0); }, [=](PSS::Parameters& p) { p.object_link_factor(nan); }}},
@@ -217,7 +220,7 @@ TEST_CASE("Every setting refuses a value outside its range, in every build type"
   CHECK_THROWS_AS(PSS::Parameters().number_of_neighbors(1), std::invalid_argument);
   CHECK_NOTHROW(PSS::Parameters().number_of_neighbors(3).number_of_geometry_neighbors(6).opposite_normal_threshold(-1)
                   .opposite_normal_threshold(0).pruning_threshold(0).ball_ratio(0).ball_ratio(1).max_chord_angle(180)
-                  .facet_dead_zone(0).expected_genus(-1).min_points(20).max_orientation_points(1000).max_spectral_points(10)
+                  .facet_dead_zone(0).long_pair_gap_factor(0).expected_genus(-1).min_points(20).max_orientation_points(1000).max_spectral_points(10)
                   .normal_smoothing_weight(0).distance_weight(0).min_regions_per_pass(0).smoothing_passes(0)
                   .outlier_ratio(0).outlier_ratio(2));
 }
@@ -781,6 +784,40 @@ TEST_CASE("Pipeline normals: centroids of a cylinder lie on its axis", "[centroi
   INFO("cylinder: " << c.count << " centroids, mean " << c.error.mean << " r, max " << c.error.max << " r");
   CHECK(c.count > 200);
   CHECK(c.error.mean < 0.05);
+}
+
+TEST_CASE("Long pairs fill the gaps between the centroids of a thin cylinder", "[centroids]")
+{
+  // 1 000 points on a cylinder of radius 1 and length 20, about 2.8 spacings in radius: the
+  // long-pair rule rejects about half of the pairs, and the rest leave stretches of the axis
+  // without a centroid
+  const double r = 1, length = 20;
+  Points points = to_points(open_cylinder(1000, r, length, 3).points);
+  auto largest_gap = [](std::vector<V> c) {
+    std::sort(c.begin(), c.end(), [](const V& a, const V& b) { return a[2] < b[2]; });
+    double gap = 0;
+    for(std::size_t i = 1; i < c.size(); ++i) gap = (std::max)(gap, c[i][2] - c[i - 1][2]);
+    return gap;
+  };
+  Skeletonization paper_rule(points);
+  paper_rule.set_options(PSS::Parameters().long_pair_gap_factor(0));
+  paper_rule.shift_feature_points();
+  Skeletonization filled(points);
+  filled.shift_feature_points();
+  const PSS::Statistics& a = paper_rule.statistics();
+  const PSS::Statistics& b = filled.statistics();
+  const double gap_before = largest_gap(centroids_of(paper_rule)), gap_after = largest_gap(centroids_of(filled));
+  const Axis_error e = axis_error(centroids_of(filled), {{V(0, 0, 0), V(0, 0, length), r}}, r);
+  INFO(a.centroids << " centroids, largest gap " << gap_before << "; with the long pairs in gaps " << b.centroids
+       << " (" << b.pairs_kept_in_gaps << " kept), largest gap " << gap_after << ", mean error " << e.mean << " r");
+  CHECK(a.pairs_kept_in_gaps == 0);
+  CHECK(b.pairs_kept_in_gaps > 0);
+  // the kept pairs are long pairs, and only they are added
+  CHECK(b.pairs_rejected_long + b.pairs_kept_in_gaps == a.pairs_rejected_long);
+  CHECK(b.centroids == a.centroids + b.pairs_kept_in_gaps);
+  CHECK(gap_before > r);
+  CHECK(gap_after < gap_before);
+  CHECK(e.mean < 0.15);
 }
 
 TEST_CASE("Pipeline normals: no centroid of a capped cylinder strays from the axis", "[centroids]")

@@ -414,9 +414,9 @@ TEST_CASE("A missing patch inside one object leaves it one object", "[skeleton][
 TEST_CASE("Real models: knot.off has one cycle, eight.off and double-torus-example.off two, at 20 000 and 5 000 points", "[skeleton][real]")
 {
   // at 20 000 and 5 000 points (tubes a few spacings thick; at 5 000, the orientation of the
-  // knot's normals hops where its tube passes close to itself, and is mended): one loop round
-  // each handle, no loose end but one on the knot at 5 000 points, where a stretch of one lobe
-  // keeps no centroid (the long-pair rule rejects more than half of its pairs)
+  // knot's normals hops where its tube passes close to itself, and is mended, and a stretch of
+  // one lobe keeps a centroid only through the long pairs that fill gaps): one loop round each
+  // handle, no loose end
   const std::vector<std::tuple<std::string, std::size_t, std::vector<std::size_t> > > models = {
     {"knot.off", 1, {20000, 5000}}, {"eight.off", 2, {20000, 5000}}, {"double-torus-example.off", 2, {20000, 5000}}};
   for(const auto& [name, genus, sizes] : models)
@@ -428,7 +428,7 @@ TEST_CASE("Real models: knot.off has one cycle, eight.off and double-torus-examp
       INFO(name << " at " << n << " points: " << run.topology);
       CHECK(run.topology.components == 1);
       CHECK(run.topology.cycles == genus);
-      CHECK(run.topology.endpoints <= (name == "knot.off" && n == 5000 ? 1u : 0u));
+      CHECK(run.topology.endpoints == 0);
       check_skeleton_invariants(run.skeleton, run.points.size());
     }
   }

@@ -670,12 +670,14 @@ double share_near_own_tube(const Shape& shape, const Sample& sample, const Skele
 
 TEST_CASE("Quality: a complete thin tree, its twigs found from the points that the skeleton does not reach", "[quality][pipeline][thin]")
 {
-  // the twigs (the last 16 tubes) are 1.5 spacings in radius: the paper's stages give them no
-  // centroid, and the thick rest of the tree keeps the paper's skeleton
+  // the twigs (the last 16 tubes) are 1.5 spacings in radius: with the paper's long-pair rule
+  // alone (no long pair fills a gap) the paper's stages give them no centroid, and the thick
+  // rest of the tree keeps the paper's skeleton
   const Shape shape = GT_shapes::thin_tree<K>();
   const Sample clean = GT_shapes::sample_surface(shape, 20000, 1);
   const double h = GT_shapes::internal::average_spacing<K>(clean.points);
-  const Quality_run run(shape, clean, clean);
+  const PSS::Parameters paper_pairs = PSS::Parameters().long_pair_gap_factor(0);
+  const Quality_run run(shape, clean, clean, paper_pairs);
   const PSS::Statistics& statistics = run.skeletonization->statistics();
   INFO(run.report() << "; thin parts added " << statistics.thin_parts_added);
   CHECK_FALSE(statistics.level_sets);
@@ -688,13 +690,23 @@ TEST_CASE("Quality: a complete thin tree, its twigs found from the points that t
   CHECK(on_twigs >= 0.9);
 
   // without the stage: twigs missing, and more of their points on the vertices of their parents
-  const Quality_run without(shape, clean, clean, PSS::Parameters().complete_thin_parts(false));
+  const Quality_run without(shape, clean, clean, PSS::Parameters(paper_pairs).complete_thin_parts(false));
   INFO("without: " << without.report());
   CHECK(without.skeletonization->statistics().thin_parts_added == 0);
   CHECK(GT_shapes::tubes_found(shape, without.errors, 0.).first < 31);
   CHECK(share_near_own_tube(shape, clean, without.skeleton, 15, 31, 3) < on_twigs - 0.02);
   // the added twigs, from level sets, are centred about as well as the rest
   CHECK(run.centredness >= without.centredness - 0.02);
+
+  // by default, the long pairs that fill gaps give the twigs centroids: every tube is found
+  // by the paper's stages, as centred
+  const Quality_run filled(shape, clean, clean);
+  INFO("default: " << filled.report());
+  CHECK(filled.skeletonization->statistics().pairs_kept_in_gaps > 0);
+  CHECK(filled.errors.topology_matches);
+  CHECK(GT_shapes::tubes_found(shape, filled.errors, 0.).first == 31);
+  CHECK(share_near_own_tube(shape, clean, filled.skeleton, 15, 31, 3) >= 0.9);
+  CHECK(filled.centredness >= run.centredness - 0.02);
 }
 
 TEST_CASE("Quality: thick shapes get no thin part", "[quality][pipeline][thin]")

@@ -258,6 +258,20 @@ public:
   /// sets `long_pair_factor()` and returns `*this`; throws `Invalid_parameter` outside the range
   Parameters& long_pair_factor(double v) { internal::check_setting(std::isfinite(v) && v > 0, "long_pair_factor", v, "finite, positive"); m_gamma = v; return *this; }
 
+  /// the largest factor of a long pair that still gives a centroid where it fills a gap.
+  /// A pair that the long-pair rule rejects (`long_pair_factor()`), but no longer than this
+  /// factor times its neighbours' mean, still gives a centroid when it passes the other checks
+  /// and no kept centroid lies within its step (half its length, about the local radius). With
+  /// the paper's factor of 1, about half of the pairs of a uniform tube are rejected; on a tube
+  /// a few point spacings thick, the other half leaves gaps that break the skeleton. Not applied
+  /// to noisy input (`Statistics::noise_level` above a quarter of the spacing), where the noise
+  /// scatters the pair lengths and the longer pairs are more often wrong chords. A value not
+  /// above `long_pair_factor()` switches it off (`Statistics::pairs_kept_in_gaps`). Not in the paper.
+  /// %Default: 1.5 (0 in `paper_mode()`). Range: 0, or finite and positive.
+  double long_pair_gap_factor() const { return m_gap_gamma; }
+  /// sets `long_pair_gap_factor()` and returns `*this`; throws `Invalid_parameter` outside the range
+  Parameters& long_pair_gap_factor(double v) { internal::check_setting(std::isfinite(v) && v >= 0, "long_pair_gap_factor", v, "0, or finite and positive"); m_gap_gamma = v; return *this; }
+
   /// the ratio of the check that rejects centroids too close to the surface.
   /// A centroid whose nearest input point is closer than this ratio times its step (half its pair
   /// length) is rejected. Not in the paper.
@@ -544,7 +558,7 @@ public:
     p.frame(Point_set_skeletonization::Frame::World_AABB)
      .normal_optimization(Point_set_skeletonization::Normal_optimization::Local)
      .relevant_point_rule(Point_set_skeletonization::Relevant_point_rule::Paper_nearest)
-     .facet_dead_zone(0).ball_ratio(0).max_chord_angle(180)
+     .facet_dead_zone(0).long_pair_gap_factor(0).ball_ratio(0).max_chord_angle(180)
      .eigengap_rule(Point_set_skeletonization::Eigengap_rule::Paper_second_difference)
      .distance_sigma_ratio(1)
      .region_seed_rule(Point_set_skeletonization::Region_seed_rule::Max_z)
@@ -576,6 +590,7 @@ private:
   Point_set_skeletonization::Centroid_rule m_centroid_rule = Point_set_skeletonization::Centroid_rule::Shift;
   double m_facet_dead_zone = 0.05;
   double m_gamma = 1.0;
+  double m_gap_gamma = 1.5;
   double m_beta = 0.5;
   double m_max_chord_angle = 20;
   std::size_t m_max_visits = 50000;

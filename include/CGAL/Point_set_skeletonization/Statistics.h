@@ -59,6 +59,7 @@ struct Statistics
   std::size_t pairs_without_facet = 0;   ///< feature points whose normal gives no relevant facet
   std::size_t pairs_without_relevant_point = 0; ///< feature points with no admissible opposite point
   std::size_t pairs_rejected_long = 0;   ///< pairs longer than their neighbours' mean (toe-tip rule)
+  std::size_t pairs_kept_in_gaps = 0;    ///< long pairs that still gave a centroid, far from the others (`Parameters::long_pair_gap_factor()`)
   std::size_t pairs_rejected_skewed = 0; ///< pairs whose chord meets the surface obliquely at the relevant point
   std::size_t pairs_rejected_outside = 0; ///< centroids outside the shape (chords through the air between parts)
   std::size_t pairs_rejected_ball = 0;   ///< centroids too close to the surface

@@ -42,6 +42,12 @@ constexpr double far_outlier_ratio = 5;
 // 0.3% (0.29-0.41), noisy mesh vertices (a horse, 0.37) and LiDAR trees (0.29-0.43) lose
 // branches when smoothed; clean samples and meshes measure under 0.15.
 constexpr double noisy_level = 0.45;
+// Above this noise level (in spacings) a long pair does not fill a gap between centroids
+// (`Parameters::long_pair_gap_factor()`): the noise scatters the pair lengths, and the long
+// ones are more often wrong chords (a spur into the densely sampled eye of a noisy horse,
+// 0.37; the stick human at 1% noise, 0.51, loses its hip junction). Clean samples and
+// meshes measure under 0.15, misaligned scans of a statue 0.27.
+constexpr double gap_filling_noise_level = 0.25;
 
 // The neighbours of the jet fits of the smoothing, as a multiple of the geometry neighbours:
 // noise of several spacings needs fits wider than those of the normals (measured: 1x loses 3

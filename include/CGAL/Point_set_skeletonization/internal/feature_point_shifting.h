@@ -10,7 +10,8 @@
 #define CGAL_POINT_SET_SKELETONIZATION_INTERNAL_FEATURE_POINT_SHIFTING_H
 
 // Section 4.3: from pairs to cross-section centroids. A pair much longer than those of its
-// neighbouring features (the "toe tip" case) is rejected; so is a centroid that lies closer
+// neighbouring features (the "toe tip" case) is rejected, unless it is only a little longer
+// and its centroid would fill a gap between the others; so is a centroid that lies closer
 // to the surface than a fraction of its step (a true section centre is about `step` from
 // the surface; a flat end cap paired with the other cap fails this). The survivors are
 // shifted by half the pair length along the inward normal (or put at the pair midpoint).
@@ -32,12 +33,14 @@ namespace internal {
 struct Shifting_settings
 {
   explicit Shifting_settings(const Parameters& p = Parameters())
-    : k(p.number_of_neighbors()), long_pair_factor(p.long_pair_factor()), ball_ratio(p.ball_ratio()),
+    : k(p.number_of_neighbors()), long_pair_factor(p.long_pair_factor()), long_pair_gap_factor(p.long_pair_gap_factor()),
+      ball_ratio(p.ball_ratio()),
       min_chord_cosine(std::cos(p.max_chord_angle() * 3.14159265358979323846 / 180.)), rule(p.centroid_rule())
   {}
 
   std::size_t k;                   // features whose mean pair length is the reference
   double long_pair_factor;         // gamma
+  double long_pair_gap_factor;     // a longer pair up to this factor fills a gap (0 = off)
   double ball_ratio;               // beta (0 = off)
   double min_chord_cosine;         // cosine of the largest angle between chord and N_r (-1 = off)
   Point_set_skeletonization::Centroid_rule rule;
@@ -47,6 +50,7 @@ struct Shifting_result
 {
   std::vector<Centroid> centroids;
   std::size_t rejected_long = 0;
+  std::size_t long_kept_in_gaps = 0;
   std::size_t rejected_ball = 0;
   std::size_t rejected_skewed = 0;
   std::size_t rejected_outside = 0;
@@ -81,20 +85,23 @@ Shifting_result shift_feature_points(const Neighbor_search<GT>& search,
   }
   const Pair_length_reference reference(feature_positions, lengths);
 
-  enum Verdict : char { Kept, Long, Skewed, Outside, Ball };
+  enum Verdict : char { Kept, Long, Gap_candidate, Gap_kept, Skewed, Outside, Ball };
   std::vector<char> verdict(with_pair.size(), Kept);
   std::vector<Centroid> candidates(with_pair.size());
   parallel_for<ConcurrencyTag>(with_pair.size(), [&](std::size_t w)
   {
     const Feature_pair& pair = pairs[with_pair[w]];
     double mean;
+    bool long_pair = false;
     if(reference.mean_near_pair(w, settings.k, mean) && pair.length > settings.long_pair_factor * mean)
     {
-      verdict[w] = Long;
-      return;
+      long_pair = true;
+      if(!(pair.length <= settings.long_pair_gap_factor * mean)) { verdict[w] = Long; return; }
     }
+    // a long pair that fails another check counts as long, as without the gaps
+    auto reject = [&](Verdict v) { verdict[w] = long_pair ? Long : v; };
     const Vec3 chord = (positions[pair.relevant] - positions[pair.feature]) / pair.length;
-    if(chord.dot(point_normals[pair.relevant]) < settings.min_chord_cosine) { verdict[w] = Skewed; return; }
+    if(chord.dot(point_normals[pair.relevant]) < settings.min_chord_cosine) { reject(Skewed); return; }
     Centroid c;
     c.feature = pair.feature;
     c.relevant = pair.relevant;
@@ -108,21 +115,41 @@ Shifting_result shift_feature_points(const Neighbor_search<GT>& search,
     // A centroid outside the shape (a chord through the air between two parts) faces the
     // outward normal of its nearest surface point.
     const std::size_t q = search.nearest(to_point(traits, c.position));
-    if((c.position - positions[q]).dot(point_normals[q]) > 0) { verdict[w] = Outside; return; }
+    if((c.position - positions[q]).dot(point_normals[q]) > 0) { reject(Outside); return; }
     if(settings.ball_ratio > 0 && (positions[q] - c.position).norm() < settings.ball_ratio * c.step)
     {
-      verdict[w] = Ball;
+      reject(Ball);
       return;
     }
     candidates[w] = c;
+    if(long_pair) verdict[w] = Gap_candidate;
   });
 
+  // A long pair that passes the other tests still gives a centroid where no kept centroid
+  // lies within its step (about the local radius): with the factor of the paper, about half
+  // of the pairs of a uniform tube are longer than their neighbours' mean, and a thin part
+  // is left with gaps between its centroids.
+  std::vector<Vec3> kept_positions;
+  for(std::size_t w = 0; w < with_pair.size(); ++w)
+    if(verdict[w] == Kept) kept_positions.push_back(candidates[w].position);
+  if(!kept_positions.empty())
+  {
+    const Position_search kept(kept_positions);
+    parallel_for<ConcurrencyTag>(with_pair.size(), [&](std::size_t w)
+    {
+      if(verdict[w] != Gap_candidate) return;
+      const Centroid& c = candidates[w];
+      verdict[w] = (kept_positions[kept.nearest(c.position)] - c.position).norm() > c.step ? Gap_kept : Long;
+    });
+  }
   for(std::size_t w = 0; w < with_pair.size(); ++w)
   {
+    if(verdict[w] == Gap_candidate) verdict[w] = Long;
     if(verdict[w] == Long) { ++result.rejected_long; continue; }
     if(verdict[w] == Skewed) { ++result.rejected_skewed; continue; }
     if(verdict[w] == Outside) { ++result.rejected_outside; continue; }
     if(verdict[w] == Ball) { ++result.rejected_ball; continue; }
+    if(verdict[w] == Gap_kept) ++result.long_kept_in_gaps;
     result.centroids.push_back(candidates[w]);
   }
   return result;
