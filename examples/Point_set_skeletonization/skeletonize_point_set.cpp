@@ -279,8 +279,8 @@ void print_statistics(const PSS::Statistics& st)
             << ", optimisation kept " << st.optimization_kept << "\n"
             << "feature points " << st.feature_points << " (distance " << st.distance_feature_points << ", curvature " << st.curvature_feature_points << ")\n"
             << "pairs: on ray " << st.pairs_on_ray << ", fallback " << st.pairs_fallback << ", no facet " << st.pairs_without_facet
-            << ", no relevant point " << st.pairs_without_relevant_point << "; rejected long " << st.pairs_rejected_long
-            << " (" << st.pairs_kept_in_gaps << " more kept in gaps)"
+            << ", no relevant point " << st.pairs_without_relevant_point << "; long pairs kept in gaps " << st.pairs_kept_in_gaps
+            << "; rejected long " << st.pairs_rejected_long
             << ", skewed " << st.pairs_rejected_skewed << ", outside " << st.pairs_rejected_outside
             << ", ball " << st.pairs_rejected_ball << "\n"
             << "centroids " << st.centroids << "\n"
