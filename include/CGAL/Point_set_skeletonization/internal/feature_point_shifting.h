@@ -130,9 +130,13 @@ Shifting_result shift_feature_points(const Neighbor_search<GT>& search,
   // of the pairs of a uniform tube are longer than their neighbours' mean, and a thin part
   // is left with gaps between its centroids.
   std::vector<Vec3> kept_positions;
+  bool gap_candidates = false;
   for(std::size_t w = 0; w < with_pair.size(); ++w)
+  {
     if(verdict[w] == Kept) kept_positions.push_back(candidates[w].position);
-  if(!kept_positions.empty())
+    gap_candidates = gap_candidates || verdict[w] == Gap_candidate;
+  }
+  if(gap_candidates && !kept_positions.empty())
   {
     const Position_search kept(kept_positions);
     parallel_for<ConcurrencyTag>(with_pair.size(), [&](std::size_t w)
@@ -144,8 +148,8 @@ Shifting_result shift_feature_points(const Neighbor_search<GT>& search,
   }
   for(std::size_t w = 0; w < with_pair.size(); ++w)
   {
-    if(verdict[w] == Gap_candidate) verdict[w] = Long;
-    if(verdict[w] == Long) { ++result.rejected_long; continue; }
+    // a candidate left over (no centroid was kept at all) stays long
+    if(verdict[w] == Long || verdict[w] == Gap_candidate) { ++result.rejected_long; continue; }
     if(verdict[w] == Skewed) { ++result.rejected_skewed; continue; }
     if(verdict[w] == Outside) { ++result.rejected_outside; continue; }
     if(verdict[w] == Ball) { ++result.rejected_ball; continue; }
